@@ -1,0 +1,98 @@
+//! Direction-cosine matrix `C(Λ) = I3 − 2[λ×] Q^t(λ)`, `Q(λ) = I3 λ0 + [λ×]` — SPEC §1.
+use crate::{Mat3, Quat, Vec3};
+
+/// Skew matrix `[a×]` so that `[a×] b = a × b`.
+#[inline]
+pub fn skew(a: &Vec3) -> Mat3 {
+    Mat3::new(0.0, -a.z, a.y, a.z, 0.0, -a.x, -a.y, a.x, 0.0)
+}
+
+/// `C(Λ)`: maps inertial components to body components for `Λ` = B in I (SPEC §1).
+///
+/// Written as the SPEC formula `C = I3 − 2[λ×] Q^t`, `Q = I3 λ0 + [λ×]`. For a unit
+/// quaternion this is orthonormal; the input is used as given (normalise it first).
+pub fn dcm_from_quat(q: &Quat) -> Mat3 {
+    let lam = q.imag();
+    let lx = skew(&lam);
+    let q_mat = Mat3::identity() * q.w + lx;
+    Mat3::identity() - (lx * q_mat.transpose()) * 2.0
+}
+
+/// The unit quaternion `Λ` with `C(Λ) = c` (Shepperd's method, branch on the largest
+/// diagonal term; result has `λ0 ≥ 0`). `c` is assumed orthonormal.
+pub fn quat_from_dcm(c: &Mat3) -> Quat {
+    // For C = C(Λ): C = I − 2λ0[λ×] + 2[λ×]², so
+    // trace = 4λ0² − 1, C_ij − C_ji = −4 λ0 ε_ijk λk, C_ij + C_ji = 4 λi λj (i ≠ j).
+    let (m11, m12, m13) = (c.m11, c.m12, c.m13);
+    let (m21, m22, m23) = (c.m21, c.m22, c.m23);
+    let (m31, m32, m33) = (c.m31, c.m32, c.m33);
+    let tr = m11 + m22 + m33;
+    let q = if tr >= m11 && tr >= m22 && tr >= m33 {
+        let w4 = 2.0 * libm::sqrt(1.0 + tr);
+        Quat::new(
+            0.25 * w4,
+            (m23 - m32) / w4,
+            (m31 - m13) / w4,
+            (m12 - m21) / w4,
+        )
+    } else if m11 >= m22 && m11 >= m33 {
+        let x4 = 2.0 * libm::sqrt(1.0 + 2.0 * m11 - tr);
+        Quat::new(
+            (m23 - m32) / x4,
+            0.25 * x4,
+            (m12 + m21) / x4,
+            (m13 + m31) / x4,
+        )
+    } else if m22 >= m33 {
+        let y4 = 2.0 * libm::sqrt(1.0 + 2.0 * m22 - tr);
+        Quat::new(
+            (m31 - m13) / y4,
+            (m12 + m21) / y4,
+            0.25 * y4,
+            (m23 + m32) / y4,
+        )
+    } else {
+        let z4 = 2.0 * libm::sqrt(1.0 + 2.0 * m33 - tr);
+        Quat::new(
+            (m12 - m21) / z4,
+            (m13 + m31) / z4,
+            (m23 + m32) / z4,
+            0.25 * z4,
+        )
+    };
+    let q = if q.w < 0.0 { -q } else { q };
+    super::quat_normalize(&q).unwrap_or_else(Quat::identity)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn elementary_rotation_about_z_matches_passive_matrix() {
+        // Λ = 30° about z: inertial x-axis seen in body axes is (cos30, −sin30, 0).
+        let a = 30f64.to_radians();
+        let q = Quat::new(libm::cos(a / 2.0), 0.0, 0.0, libm::sin(a / 2.0));
+        let c = dcm_from_quat(&q);
+        let expected = Mat3::new(
+            libm::cos(a),
+            libm::sin(a),
+            0.0,
+            -libm::sin(a),
+            libm::cos(a),
+            0.0,
+            0.0,
+            0.0,
+            1.0,
+        );
+        assert_relative_eq!(c, expected, epsilon = 1e-15);
+    }
+
+    #[test]
+    fn skew_is_cross_product() {
+        let a = Vec3::new(1.0, -2.0, 3.0);
+        let b = Vec3::new(0.5, 4.0, -1.0);
+        assert_relative_eq!(skew(&a) * b, a.cross(&b), epsilon = 1e-15);
+    }
+}

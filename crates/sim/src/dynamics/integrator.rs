@@ -1,0 +1,108 @@
+//! Classical fourth-order Runge–Kutta step. The runner calls it with steps that divide
+//! the minor frame, so every control instant (and, later, every PWM edge) is a step
+//! boundary: held commands are constant inside a step and never averaged.
+use super::rigid_body::{Loads, RigidBody, RigidState};
+use gnc_core::attitude::quat_normalize;
+
+/// One RK4 step of length `h_s`; the quaternion is re-normalised at the end.
+pub fn rk4_step(body: &RigidBody, x: &RigidState, loads: &Loads, h_s: f64) -> RigidState {
+    let k1 = body.derivative(x, loads);
+    let k2 = body.derivative(&x.add_scaled(&k1, 0.5 * h_s), loads);
+    let k3 = body.derivative(&x.add_scaled(&k2, 0.5 * h_s), loads);
+    let k4 = body.derivative(&x.add_scaled(&k3, h_s), loads);
+    let mut out = x
+        .add_scaled(&k1, h_s / 6.0)
+        .add_scaled(&k2, h_s / 3.0)
+        .add_scaled(&k3, h_s / 3.0)
+        .add_scaled(&k4, h_s / 6.0);
+    out.q_body_eci = quat_normalize(&out.q_body_eci).unwrap_or(x.q_body_eci);
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use gnc_core::{Mat3, Quat, Vec3};
+
+    fn body(gg: bool) -> RigidBody {
+        let j = Mat3::new(1200.0, 30.0, -20.0, 30.0, 1000.0, 15.0, -20.0, 15.0, 800.0);
+        RigidBody {
+            mass_kg: 1000.0,
+            inertia_kg_m2: j,
+            inertia_inv: j.try_inverse().unwrap(),
+            mu_m3_s2: 3.986004418e14,
+            gravity_gradient: gg,
+        }
+    }
+
+    fn tumbling() -> RigidState {
+        RigidState {
+            r_eci_m: Vec3::new(6_978_137.0, 0.0, 0.0),
+            v_eci_m_s: Vec3::new(0.0, 1_000.0, 7_500.0),
+            q_body_eci: Quat::new(0.9, 0.2, -0.3, 0.1).normalize(),
+            omega_body_rad_s: Vec3::new(0.05, -0.2, 0.1),
+            h_body_nms: Vec3::new(3.0, -1.0, 2.0),
+        }
+    }
+
+    #[test]
+    fn torque_free_tumble_conserves_momentum_and_energy() {
+        // Conservation laws: with M = 0, C^t(Jω + H) is constant, and with H constant the
+        // rotational energy ½ ωᵀJω is too (Ḣ = 0 and ω·(ω × G) = 0).
+        let b = body(false);
+        let mut x = tumbling();
+        let k0 = x.angular_momentum_eci(&b.inertia_kg_m2);
+        let e = |s: &RigidState| {
+            0.5 * s
+                .omega_body_rad_s
+                .dot(&(b.inertia_kg_m2 * s.omega_body_rad_s))
+        };
+        let e0 = e(&x);
+        for _ in 0..8000 {
+            x = rk4_step(&b, &x, &Loads::default(), 0.125);
+        }
+        let dk = (x.angular_momentum_eci(&b.inertia_kg_m2) - k0).norm() / k0.norm();
+        let de = (e(&x) - e0).abs() / e0;
+        assert!(dk < 1e-9, "momentum drift {dk:e}");
+        assert!(de < 1e-9, "energy drift {de:e}");
+    }
+
+    #[test]
+    fn internal_torque_exchanges_momentum_without_changing_the_total() {
+        let b = body(false);
+        let mut x = tumbling();
+        let k0 = x.angular_momentum_eci(&b.inertia_kg_m2);
+        let loads = Loads {
+            torque_actuator_body_nm: Vec3::new(2.0, -1.0, 0.5),
+            force_body_n: Vec3::zeros(),
+        };
+        for _ in 0..800 {
+            x = rk4_step(&b, &x, &loads, 0.125);
+        }
+        let dk = (x.angular_momentum_eci(&b.inertia_kg_m2) - k0).norm() / k0.norm();
+        assert!(dk < 1e-9, "momentum drift {dk:e}");
+    }
+
+    #[test]
+    fn kepler_orbit_keeps_energy_and_period() {
+        // Circular orbit: after one period 2π√(a³/μ) the position returns (closed form).
+        let b = body(false);
+        let mu = b.mu_m3_s2;
+        let a = 6_978_137.0_f64;
+        let v = (mu / a).sqrt();
+        let mut x = tumbling();
+        x.v_eci_m_s = Vec3::new(0.0, v * 0.6, v * 0.8);
+        let period = 2.0 * std::f64::consts::PI * (a * a * a / mu).sqrt();
+        let n = 46_000usize;
+        let h = period / n as f64;
+        let r0 = x.r_eci_m;
+        for _ in 0..n {
+            x = rk4_step(&b, &x, &Loads::default(), h);
+        }
+        assert!(
+            (x.r_eci_m - r0).norm() < 1e-3,
+            "closure {} m",
+            (x.r_eci_m - r0).norm()
+        );
+    }
+}

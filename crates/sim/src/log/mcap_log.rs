@@ -1,0 +1,776 @@
+//! MCAP writer for simulation runs: JSON messages described by JSON Schemas, in
+//! zstd-compressed chunks, which is what Foxglove reads without any extension.
+//!
+//! Crash behaviour. Each chunk is assembled in memory and reaches the file in one write when
+//! it closes (past [`CHUNK_SIZE`] bytes of uncompressed messages, or on [`McapLog::flush`]);
+//! the file never holds a chunk with a placeholder header. A run that dies without running
+//! destructors (SIGKILL, abort) therefore leaves: the header, every closed chunk, perhaps part
+//! of the small index records that follow a chunk, and no summary, footer or end magic. It
+//! loses the messages of the open chunk only. On such a file `mcap::MessageStream` yields
+//! every message of every complete chunk and then `Err(McapError::UnexpectedEof)` as its last
+//! item; with `mcap::read::Options::IgnoreEndMagic` a file that stops exactly at a record
+//! boundary (as after `flush()`) ends cleanly instead. `mcap::Summary::read` fails with
+//! `McapError::BadMagic`, so indexed reads need the file rewritten first (`mcap recover`).
+//! `flush()` hands the bytes to the OS but does not `fsync`; `finish()` does.
+//!
+//! An early return through `?` or a panic that unwinds still drops the [`McapLog`], and the
+//! drop finishes the file (summary, footer), so those paths leave a complete, indexed file.
+//!
+//! Non-finite `f64` values are serialized by `serde_json` as `null`.
+use std::collections::BTreeMap;
+use std::fs::File;
+use std::io::BufWriter;
+use std::path::{Path, PathBuf};
+
+use mcap::records::MessageHeader;
+use serde_json::{Map, Value, json};
+
+/// Target uncompressed size of a chunk: a chunk is closed once it holds more than this.
+/// At most about this much logged data is lost if the process is killed hard.
+pub const CHUNK_SIZE: u64 = 256 * 1024;
+
+/// The schema encoding of every channel (Foxglove reads JSON Schema natively).
+pub const SCHEMA_ENCODING: &str = "jsonschema";
+/// The message encoding of every channel.
+pub const MESSAGE_ENCODING: &str = "json";
+
+type FileWriter = mcap::Writer<BufWriter<File>>;
+
+/// A channel of an open [`McapLog`] (the MCAP channel id).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct ChannelId(u16);
+
+impl ChannelId {
+    /// The MCAP channel id, as it appears in the file.
+    pub fn mcap_id(self) -> u16 {
+        self.0
+    }
+}
+
+/// Everything that can go wrong writing a log; each message names the file.
+#[derive(Debug, thiserror::Error)]
+pub enum LogError {
+    /// An I/O error creating, writing or flushing the file.
+    #[error("MCAP log {}: {what}: {source}", path.display())]
+    Io {
+        path: PathBuf,
+        /// What was being done, e.g. "creating the file".
+        what: &'static str,
+        #[source]
+        source: std::io::Error,
+    },
+    /// The MCAP writer refused (e.g. too many channels, or a write after an earlier failure).
+    #[error("MCAP log {}: {what}: {source}", path.display())]
+    Mcap {
+        path: PathBuf,
+        what: &'static str,
+        #[source]
+        source: mcap::McapError,
+    },
+    /// A message or schema could not be serialized to JSON.
+    #[error("MCAP log {}: serializing {what} for topic `{topic}` to JSON: {source}", path.display())]
+    Json {
+        path: PathBuf,
+        topic: String,
+        /// "message" or "schema".
+        what: &'static str,
+        #[source]
+        source: serde_json::Error,
+    },
+    /// A [`ChannelId`] that this log did not hand out.
+    #[error("MCAP log {}: unknown channel id {id}", path.display())]
+    UnknownChannel { path: PathBuf, id: u16 },
+}
+
+struct ChannelState {
+    topic: String,
+    next_sequence: u32,
+}
+
+/// An MCAP file being written. Call [`finish`](Self::finish) at the end of a run; if the
+/// value is dropped instead, the file is finished on a best-effort basis.
+pub struct McapLog {
+    /// `None` once finished.
+    writer: Option<FileWriter>,
+    path: PathBuf,
+    /// Indexed by MCAP channel id (ids are handed out from 1 upwards).
+    channels: Vec<Option<ChannelState>>,
+    messages: u64,
+    /// Reused serialization buffer.
+    buf: Vec<u8>,
+}
+
+impl McapLog {
+    /// Creates (truncating) the file at `path`, and its parent directory if needed, and
+    /// writes the MCAP header.
+    pub fn create(path: &Path) -> Result<Self, LogError> {
+        let io_err = |what, source| LogError::Io {
+            path: path.to_path_buf(),
+            what,
+            source,
+        };
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).map_err(|e| io_err("creating its directory", e))?;
+        }
+        let file = File::create(path).map_err(|e| io_err("creating the file", e))?;
+        let options = mcap::WriteOptions::new()
+            .compression(Some(mcap::Compression::Zstd))
+            .chunk_size(Some(CHUNK_SIZE))
+            // Assemble each chunk in memory and write it whole: the file never holds a
+            // half-written chunk with a placeholder header.
+            .disable_seeking(true)
+            // Single-threaded zstd: deterministic bytes, no worker threads per log.
+            .compression_threads(0)
+            .library(format!(
+                "gnc-sim/{} ({})",
+                env!("CARGO_PKG_VERSION"),
+                mcap::LIBRARY_IDENTIFIER
+            ));
+        let writer = options
+            .create(BufWriter::new(file))
+            .map_err(|e| mcap_err(path, "writing the header", e))?;
+        Ok(Self {
+            writer: Some(writer),
+            path: path.to_path_buf(),
+            channels: Vec::new(),
+            messages: 0,
+            buf: Vec::with_capacity(1024),
+        })
+    }
+
+    /// The file being written.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// Messages written so far.
+    pub fn messages_written(&self) -> u64 {
+        self.messages
+    }
+
+    /// Adds a channel on `topic` whose messages are JSON objects described by `json_schema`
+    /// (see [`json_schema_for_f64_fields`]). Adding the same topic and schema again returns
+    /// the same channel.
+    pub fn add_channel(
+        &mut self,
+        topic: &str,
+        schema_name: &str,
+        json_schema: &Value,
+    ) -> Result<ChannelId, LogError> {
+        let schema = serde_json::to_vec(json_schema).map_err(|source| LogError::Json {
+            path: self.path.clone(),
+            topic: topic.to_owned(),
+            what: "schema",
+            source,
+        })?;
+        let writer = writer_mut(&mut self.writer, &self.path)?;
+        let schema_id = writer
+            .add_schema(schema_name, SCHEMA_ENCODING, &schema)
+            .map_err(|e| mcap_err(&self.path, "adding a schema", e))?;
+        let id = writer
+            .add_channel(schema_id, topic, MESSAGE_ENCODING, &BTreeMap::new())
+            .map_err(|e| mcap_err(&self.path, "adding a channel", e))?;
+        let index = usize::from(id);
+        if self.channels.len() <= index {
+            self.channels.resize_with(index + 1, || None);
+        }
+        // Same content added again: mcap returns the same id, which keeps its sequence.
+        self.channels[index].get_or_insert_with(|| ChannelState {
+            topic: topic.to_owned(),
+            next_sequence: 0,
+        });
+        Ok(ChannelId(id))
+    }
+
+    /// Writes `msg` as JSON on channel `ch` at `log_time_ns` (also its publish time). Each
+    /// channel numbers its messages 0, 1, 2, … in the MCAP `sequence` field.
+    pub fn write<T: serde::Serialize>(
+        &mut self,
+        ch: ChannelId,
+        log_time_ns: u64,
+        msg: &T,
+    ) -> Result<(), LogError> {
+        let Some(state) = self
+            .channels
+            .get_mut(usize::from(ch.0))
+            .and_then(Option::as_mut)
+        else {
+            return Err(LogError::UnknownChannel {
+                path: self.path.clone(),
+                id: ch.0,
+            });
+        };
+        self.buf.clear();
+        serde_json::to_writer(&mut self.buf, msg).map_err(|source| LogError::Json {
+            path: self.path.clone(),
+            topic: state.topic.clone(),
+            what: "message",
+            source,
+        })?;
+        let header = MessageHeader {
+            channel_id: ch.0,
+            sequence: state.next_sequence,
+            log_time: log_time_ns,
+            publish_time: log_time_ns,
+        };
+        let Some(writer) = self.writer.as_mut() else {
+            return Err(finished_err(&self.path));
+        };
+        writer
+            .write_to_known_channel(&header, &self.buf)
+            .map_err(|e| mcap_err(&self.path, "writing a message", e))?;
+        state.next_sequence = state.next_sequence.wrapping_add(1);
+        self.messages += 1;
+        Ok(())
+    }
+
+    /// Closes the current chunk (if any) and hands everything written so far to the OS, so
+    /// that a hard kill from here on loses nothing before this point. Does not `fsync`.
+    pub fn flush(&mut self) -> Result<(), LogError> {
+        let writer = writer_mut(&mut self.writer, &self.path)?;
+        writer
+            .flush()
+            .map_err(|e| mcap_err(&self.path, "flushing", e))
+    }
+
+    /// Writes the summary section and footer, flushes and syncs the file. Returns the number
+    /// of messages written.
+    pub fn finish(mut self) -> Result<u64, LogError> {
+        let Some(writer) = self.writer.take() else {
+            return Err(finished_err(&self.path));
+        };
+        finish_writer(&self.path, writer)?;
+        Ok(self.messages)
+    }
+}
+
+fn writer_mut<'w>(
+    writer: &'w mut Option<FileWriter>,
+    path: &Path,
+) -> Result<&'w mut FileWriter, LogError> {
+    writer.as_mut().ok_or_else(|| finished_err(path))
+}
+
+impl Drop for McapLog {
+    fn drop(&mut self) {
+        if let Some(writer) = self.writer.take() {
+            // Best effort: there is nobody to report to here.
+            let _ = finish_writer(&self.path, writer);
+        }
+    }
+}
+
+fn finish_writer(path: &Path, mut writer: FileWriter) -> Result<(), LogError> {
+    writer
+        .finish()
+        .map_err(|e| mcap_err(path, "writing the summary and footer", e))?;
+    let file = writer.into_inner().into_inner().map_err(|e| LogError::Io {
+        path: path.to_path_buf(),
+        what: "flushing the end of the file",
+        source: e.into_error(),
+    })?;
+    file.sync_all().map_err(|source| LogError::Io {
+        path: path.to_path_buf(),
+        what: "syncing the file",
+        source,
+    })
+}
+
+/// An MCAP error, with its I/O cause surfaced as [`LogError::Io`] (mcap's own message for
+/// I/O errors does not say what the cause was).
+fn mcap_err(path: &Path, what: &'static str, e: mcap::McapError) -> LogError {
+    match e {
+        mcap::McapError::Io(source) => LogError::Io {
+            path: path.to_path_buf(),
+            what,
+            source,
+        },
+        source => LogError::Mcap {
+            path: path.to_path_buf(),
+            what,
+            source,
+        },
+    }
+}
+
+/// Only reachable if a previous `finish_writer` was interrupted; kept as an error, not a panic.
+fn finished_err(path: &Path) -> LogError {
+    LogError::Mcap {
+        path: path.to_path_buf(),
+        what: "using a finished log",
+        source: mcap::McapError::AttemptedWriteAfterFailure,
+    }
+}
+
+/// The JSON type of one message field.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FieldKind {
+    /// `f64`
+    Scalar,
+    /// `[f64; 3]`
+    Vec3,
+    /// `[f64; 4]`, a quaternion, scalar first.
+    Quat,
+    /// `[f64; N]`
+    Array(usize),
+    /// Any integer type.
+    Integer,
+    /// `bool`
+    Bool,
+    /// `String` / `&str` / a unit-variant enum serialized as its name.
+    Text,
+}
+
+fn number_array(n: usize) -> Map<String, Value> {
+    let mut m = Map::new();
+    m.insert("type".into(), json!("array"));
+    m.insert("items".into(), json!({ "type": "number" }));
+    m.insert("minItems".into(), json!(n));
+    m.insert("maxItems".into(), json!(n));
+    m
+}
+
+/// A draft-07 JSON Schema for a flat JSON object with the given fields (all required), for
+/// message structs made of `f64`, `[f64; N]`, integers, `bool` and strings.
+pub fn json_schema_for_f64_fields(title: &str, fields: &[(&str, FieldKind)]) -> Value {
+    let mut properties = Map::new();
+    for &(name, kind) in fields {
+        let prop = match kind {
+            FieldKind::Scalar => json!({ "type": "number" }),
+            FieldKind::Vec3 => Value::Object(number_array(3)),
+            FieldKind::Quat => {
+                let mut m = number_array(4);
+                m.insert(
+                    "description".into(),
+                    json!("quaternion, scalar first (q0, q1, q2, q3)"),
+                );
+                Value::Object(m)
+            }
+            FieldKind::Array(n) => Value::Object(number_array(n)),
+            FieldKind::Integer => json!({ "type": "integer" }),
+            FieldKind::Bool => json!({ "type": "boolean" }),
+            FieldKind::Text => json!({ "type": "string" }),
+        };
+        properties.insert(name.to_owned(), prop);
+    }
+    let required: Vec<Value> = fields.iter().map(|&(name, _)| json!(name)).collect();
+    json!({
+        "$schema": "http://json-schema.org/draft-07/schema#",
+        "title": title,
+        "type": "object",
+        "properties": properties,
+        "required": required,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use mcap::read::Options;
+    use serde::Serialize;
+    use std::sync::atomic::{AtomicU32, Ordering};
+
+    #[derive(Serialize)]
+    struct State {
+        t_s: f64,
+        q: [f64; 4],
+        w_rad_s: [f64; 3],
+    }
+
+    #[derive(Serialize)]
+    struct Cmd {
+        u: [f64; 3],
+        mode: &'static str,
+        sat: bool,
+        k: u32,
+    }
+
+    /// A unique path under the system temp dir, removed on drop.
+    struct TempPath(PathBuf);
+    impl TempPath {
+        fn new(tag: &str) -> Self {
+            static N: AtomicU32 = AtomicU32::new(0);
+            let n = N.fetch_add(1, Ordering::Relaxed);
+            let nanos = std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map(|d| d.as_nanos())
+                .unwrap_or(0);
+            let dir = std::env::temp_dir()
+                .join(format!("sim-mcap-log-{}-{nanos}-{n}", std::process::id()));
+            Self(dir.join(format!("{tag}.mcap")))
+        }
+    }
+    impl Drop for TempPath {
+        fn drop(&mut self) {
+            if let Some(dir) = self.0.parent() {
+                let _ = std::fs::remove_dir_all(dir);
+            }
+        }
+    }
+
+    fn state_schema() -> Value {
+        json_schema_for_f64_fields(
+            "State",
+            &[
+                ("t_s", FieldKind::Scalar),
+                ("q", FieldKind::Quat),
+                ("w_rad_s", FieldKind::Vec3),
+            ],
+        )
+    }
+
+    fn cmd_schema() -> Value {
+        json_schema_for_f64_fields(
+            "Cmd",
+            &[
+                ("u", FieldKind::Vec3),
+                ("mode", FieldKind::Text),
+                ("sat", FieldKind::Bool),
+                ("k", FieldKind::Integer),
+            ],
+        )
+    }
+
+    fn state(i: u64) -> State {
+        let t = i as f64 * 0.01;
+        State {
+            t_s: t,
+            q: [1.0, 0.0, 0.0, t],
+            w_rad_s: [t, -t, 0.5],
+        }
+    }
+
+    /// Three channels; writes `n` messages on each, interleaved, 10 ms apart.
+    fn open_three(log: &mut McapLog) -> [ChannelId; 3] {
+        let a = log
+            .add_channel("/sim/state", "State", &state_schema())
+            .unwrap();
+        let b = log.add_channel("/fsw/cmd", "Cmd", &cmd_schema()).unwrap();
+        let c = log
+            .add_channel("/sim/truth", "State", &state_schema())
+            .unwrap();
+        [a, b, c]
+    }
+
+    fn write_n(log: &mut McapLog, chs: [ChannelId; 3], from: u64, to: u64) {
+        for i in from..to {
+            let t_ns = i * 10_000_000;
+            log.write(chs[0], t_ns, &state(i)).unwrap();
+            let cmd = Cmd {
+                u: [i as f64, 0.0, -1.0],
+                mode: "hold",
+                sat: i % 2 == 0,
+                k: i as u32,
+            };
+            log.write(chs[1], t_ns, &cmd).unwrap();
+            log.write(chs[2], t_ns + 1, &state(i)).unwrap();
+        }
+    }
+
+    /// Reads every message with a streaming reader: (topic, sequence, log_time) and the
+    /// terminating error, if any.
+    #[allow(clippy::type_complexity)]
+    fn stream(
+        bytes: &[u8],
+        ignore_end_magic: bool,
+    ) -> (Vec<(String, u32, u64)>, Option<mcap::McapError>) {
+        let options = if ignore_end_magic {
+            Options::IgnoreEndMagic.into()
+        } else {
+            Default::default()
+        };
+        let mut out = Vec::new();
+        for m in mcap::MessageStream::new_with_options(bytes, options).unwrap() {
+            match m {
+                Ok(m) => out.push((m.channel.topic.clone(), m.sequence, m.log_time)),
+                Err(e) => return (out, Some(e)),
+            }
+        }
+        (out, None)
+    }
+
+    /// Each topic's messages have sequences 0, 1, 2, … and non-decreasing log times.
+    fn check_sequences(msgs: &[(String, u32, u64)], topics: &[&str], per_topic: u32) {
+        for topic in topics {
+            let seqs: Vec<u32> = msgs
+                .iter()
+                .filter(|(t, _, _)| t == topic)
+                .map(|&(_, s, _)| s)
+                .collect();
+            assert_eq!(seqs, (0..per_topic).collect::<Vec<_>>(), "topic {topic}");
+        }
+    }
+
+    const TOPICS: [&str; 3] = ["/sim/state", "/fsw/cmd", "/sim/truth"];
+
+    #[test]
+    fn round_trip_three_channels() {
+        let tmp = TempPath::new("round_trip");
+        let mut log = McapLog::create(&tmp.0).unwrap();
+        let chs = open_three(&mut log);
+        assert_ne!(chs[0], chs[1]);
+        assert_ne!(chs[0], chs[2]);
+        write_n(&mut log, chs, 0, 1000);
+        assert_eq!(log.messages_written(), 3000);
+        assert_eq!(log.finish().unwrap(), 3000);
+
+        let bytes = std::fs::read(&tmp.0).unwrap();
+        let summary = mcap::Summary::read(&bytes).unwrap().unwrap();
+        let stats = summary.stats.as_ref().unwrap();
+        assert_eq!(stats.message_count, 3000);
+        assert_eq!(stats.channel_count, 3);
+        assert_eq!(stats.schema_count, 2); // State is shared by two channels
+        assert!(stats.chunk_count >= 1);
+        assert_eq!(stats.message_start_time, 0);
+        assert_eq!(stats.message_end_time, 999 * 10_000_000 + 1);
+        let mut topics: Vec<&str> = summary
+            .channels
+            .values()
+            .map(|c| c.topic.as_str())
+            .collect();
+        topics.sort_unstable();
+        assert_eq!(topics, ["/fsw/cmd", "/sim/state", "/sim/truth"]);
+        for ch in summary.channels.values() {
+            assert_eq!(ch.message_encoding, "json");
+            let schema = ch.schema.as_ref().unwrap();
+            assert_eq!(schema.encoding, "jsonschema");
+            let parsed: Value = serde_json::from_slice(&schema.data).unwrap();
+            assert_eq!(parsed["title"], json!(schema.name));
+            assert_eq!(stats.channel_message_counts[&ch.id], 1000);
+        }
+        for idx in &summary.chunk_indexes {
+            assert_eq!(idx.compression, "zstd");
+        }
+
+        let (msgs, err) = stream(&bytes, false);
+        assert!(err.is_none(), "{err:?}");
+        assert_eq!(msgs.len(), 3000);
+        check_sequences(&msgs, &TOPICS, 1000);
+
+        // One decoded payload.
+        let m = mcap::MessageStream::new(&bytes)
+            .unwrap()
+            .map(Result::unwrap)
+            .find(|m| m.channel.topic == "/fsw/cmd" && m.sequence == 7)
+            .unwrap();
+        assert_eq!(m.log_time, 70_000_000);
+        assert_eq!(m.publish_time, 70_000_000);
+        let v: Value = serde_json::from_slice(&m.data).unwrap();
+        assert_eq!(
+            v,
+            json!({ "u": [7.0, 0.0, -1.0], "mode": "hold", "sat": false, "k": 7 })
+        );
+    }
+
+    #[test]
+    fn small_chunks() {
+        // 3000 messages of ~100 bytes are > 256 KiB uncompressed: several chunks.
+        let tmp = TempPath::new("chunks");
+        let mut log = McapLog::create(&tmp.0).unwrap();
+        let chs = open_three(&mut log);
+        write_n(&mut log, chs, 0, 1000);
+        log.finish().unwrap();
+        let bytes = std::fs::read(&tmp.0).unwrap();
+        let summary = mcap::Summary::read(&bytes).unwrap().unwrap();
+        assert!(summary.chunk_indexes.len() >= 2);
+        for idx in &summary.chunk_indexes {
+            // A chunk closes on the first message past the target size.
+            assert!(idx.uncompressed_size <= CHUNK_SIZE + 1024, "{idx:?}");
+        }
+    }
+
+    #[test]
+    fn dropped_without_finish_is_still_complete() {
+        let tmp = TempPath::new("dropped");
+        fn run(path: &Path) -> Result<(), LogError> {
+            let mut log = McapLog::create(path)?;
+            let chs = open_three(&mut log);
+            write_n(&mut log, chs, 0, 250);
+            // Simulated fault: an early return; `log` is dropped, not finished.
+            Err(LogError::UnknownChannel {
+                path: path.to_path_buf(),
+                id: 999,
+            })
+        }
+        assert!(run(&tmp.0).is_err());
+
+        let bytes = std::fs::read(&tmp.0).unwrap();
+        let summary = mcap::Summary::read(&bytes).unwrap().unwrap();
+        assert_eq!(summary.stats.unwrap().message_count, 750);
+        let (msgs, err) = stream(&bytes, false);
+        assert!(err.is_none(), "{err:?}");
+        assert_eq!(msgs.len(), 750);
+        check_sequences(&msgs, &TOPICS, 250);
+    }
+
+    #[test]
+    fn hard_kill_after_flush_keeps_flushed_messages() {
+        let tmp = TempPath::new("killed");
+        let mut log = McapLog::create(&tmp.0).unwrap();
+        let chs = open_three(&mut log);
+        write_n(&mut log, chs, 0, 400);
+        log.flush().unwrap();
+        // What a hard kill right now would leave on disk.
+        let at_flush = std::fs::read(&tmp.0).unwrap();
+        // The run goes on; the copy is what the kill would have left.
+        write_n(&mut log, chs, 400, 500);
+        log.finish().unwrap();
+
+        // Not a complete MCAP: no summary, no footer, no end magic.
+        assert!(matches!(
+            mcap::Summary::read(&at_flush),
+            Err(mcap::McapError::BadMagic)
+        ));
+
+        // The default streaming reader yields every flushed message, then says the file
+        // ended early.
+        let (msgs, err) = stream(&at_flush, false);
+        assert_eq!(msgs.len(), 1200);
+        check_sequences(&msgs, &TOPICS, 400);
+        assert!(
+            matches!(err, Some(mcap::McapError::UnexpectedEof)),
+            "{err:?}"
+        );
+
+        // Told not to expect the end magic, it ends cleanly: the file stops at a record
+        // boundary because flush() closed the chunk.
+        let (msgs, err) = stream(&at_flush, true);
+        assert!(err.is_none(), "{err:?}");
+        assert_eq!(msgs.len(), 1200);
+
+        // The log that went on is complete.
+        let bytes = std::fs::read(&tmp.0).unwrap();
+        let (msgs, err) = stream(&bytes, false);
+        assert!(err.is_none(), "{err:?}");
+        check_sequences(&msgs, &TOPICS, 500);
+    }
+
+    #[test]
+    fn hard_kill_without_flush_loses_at_most_the_open_chunk() {
+        let tmp = TempPath::new("killed_no_flush");
+        let mut log = McapLog::create(&tmp.0).unwrap();
+        let chs = open_three(&mut log);
+        write_n(&mut log, chs, 0, 1500);
+        // No flush: what is on disk is whatever chunks closed by size (plus part of the
+        // buffered records after the last one).
+        let snapshot = std::fs::read(&tmp.0).unwrap();
+        log.finish().unwrap();
+
+        let (msgs, err) = stream(&snapshot, false);
+        assert!(err.is_some());
+        let bytes = std::fs::read(&tmp.0).unwrap();
+        let summary = mcap::Summary::read(&bytes).unwrap().unwrap();
+        let in_chunk =
+            |idx: &mcap::records::ChunkIndex| summary.stream_chunk(&bytes, idx).unwrap().count();
+        let end = |idx: &mcap::records::ChunkIndex| idx.chunk_start_offset + idx.chunk_length;
+        let on_disk: Vec<_> = summary
+            .chunk_indexes
+            .iter()
+            .filter(|idx| end(idx) <= snapshot.len() as u64)
+            .collect();
+        assert!(!on_disk.is_empty());
+        let expected: usize = on_disk.iter().map(|idx| in_chunk(idx)).sum();
+        assert_eq!(msgs.len(), expected);
+        // Everything else was in the chunk still open at the snapshot.
+        assert_eq!(on_disk.len() + 1, summary.chunk_indexes.len());
+        let last = summary.chunk_indexes.last().unwrap();
+        assert_eq!(msgs.len() + in_chunk(last), 4500);
+        // And the snapshot is a prefix of the full log.
+        let (full, _) = stream(&bytes, false);
+        assert_eq!(full[..msgs.len()], msgs[..]);
+    }
+
+    #[test]
+    fn cut_mid_record_yields_the_complete_chunks() {
+        let tmp = TempPath::new("cut");
+        let mut log = McapLog::create(&tmp.0).unwrap();
+        let chs = open_three(&mut log);
+        write_n(&mut log, chs, 0, 100);
+        log.flush().unwrap();
+        let flushed = std::fs::metadata(&tmp.0).unwrap().len() as usize;
+        write_n(&mut log, chs, 100, 200);
+        log.finish().unwrap();
+        let bytes = std::fs::read(&tmp.0).unwrap();
+        // Cut inside the second chunk (a kill in the middle of writing it).
+        let cut = &bytes[..flushed + 100];
+        for ignore_end_magic in [false, true] {
+            let (msgs, err) = stream(cut, ignore_end_magic);
+            assert_eq!(msgs.len(), 300);
+            assert!(
+                matches!(err, Some(mcap::McapError::UnexpectedEof)),
+                "{err:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn unknown_channel_and_bad_message_are_errors() {
+        let tmp = TempPath::new("errors");
+        let mut log = McapLog::create(&tmp.0).unwrap();
+        let a = log.add_channel("/a", "State", &state_schema()).unwrap();
+        // Same topic and schema again: same channel, shared sequence.
+        assert_eq!(log.add_channel("/a", "State", &state_schema()).unwrap(), a);
+        let e = log.write(ChannelId(42), 0, &state(0)).unwrap_err();
+        assert!(matches!(e, LogError::UnknownChannel { id: 42, .. }));
+        assert!(e.to_string().contains("errors.mcap"), "{e}");
+
+        // A map with non-string keys cannot be JSON.
+        let bad: std::collections::HashMap<(u8, u8), u8> = [((1, 2), 3)].into();
+        let e = log.write(a, 0, &bad).unwrap_err();
+        assert!(matches!(e, LogError::Json { .. }));
+        let text = e.to_string();
+        assert!(
+            text.contains("errors.mcap") && text.contains("`/a`"),
+            "{text}"
+        );
+        // Nothing was written by the failed calls.
+        assert_eq!(log.finish().unwrap(), 0);
+    }
+
+    #[test]
+    fn create_in_missing_dir_and_unwritable_path() {
+        let tmp = TempPath::new("nested");
+        let deep = tmp.0.with_file_name("a/b/run.mcap");
+        let log = McapLog::create(&deep).unwrap();
+        assert_eq!(log.finish().unwrap(), 0);
+        assert!(mcap::Summary::read(&std::fs::read(&deep).unwrap()).is_ok());
+
+        // A directory cannot be opened as a file.
+        let dir = deep.parent().unwrap();
+        let e = McapLog::create(dir).err().unwrap();
+        assert!(matches!(e, LogError::Io { .. }));
+        assert!(e.to_string().contains("a/b"), "{e}");
+    }
+
+    #[test]
+    fn schema_shape() {
+        let s = json_schema_for_f64_fields(
+            "T",
+            &[
+                ("x", FieldKind::Scalar),
+                ("v", FieldKind::Vec3),
+                ("q", FieldKind::Quat),
+                ("m", FieldKind::Array(9)),
+                ("n", FieldKind::Integer),
+                ("b", FieldKind::Bool),
+                ("s", FieldKind::Text),
+            ],
+        );
+        assert_eq!(s["$schema"], "http://json-schema.org/draft-07/schema#");
+        assert_eq!(s["title"], "T");
+        assert_eq!(s["type"], "object");
+        let p = &s["properties"];
+        assert_eq!(p["x"], json!({ "type": "number" }));
+        assert_eq!(
+            p["v"],
+            json!({ "type": "array", "items": { "type": "number" }, "minItems": 3, "maxItems": 3 })
+        );
+        assert_eq!(p["q"]["minItems"], 4);
+        assert_eq!(p["q"]["maxItems"], 4);
+        assert_eq!(p["m"]["maxItems"], 9);
+        assert_eq!(p["n"], json!({ "type": "integer" }));
+        assert_eq!(p["b"], json!({ "type": "boolean" }));
+        assert_eq!(p["s"], json!({ "type": "string" }));
+        assert_eq!(s["required"], json!(["x", "v", "q", "m", "n", "b", "s"]));
+    }
+}

@@ -1,0 +1,2 @@
+//! Run logging: MCAP files that Foxglove (and the `mcap` CLI) read natively.
+pub mod mcap_log;

@@ -1,0 +1,418 @@
+//! The scenario runner: truth dynamics, sensor, the `gnc-core` executive, the actuator,
+//! metrics, an MCAP log and in-memory series.
+//!
+//! Time is counted in minor frames `s` (`t = s T_q`). At each frame the sensor samples the
+//! truth, `Fsw::step` runs and its held command applies over `[t_s, t_s + T_q)`, which the
+//! RK4 integrator covers with whole steps: every control instant is a step boundary.
+use super::metrics::ErrorStats;
+use super::schema::{Actuator, Scenario};
+use super::topics::{ActuatorMsg, Channels, FswMsg, SensorMsg, TruthMsg};
+use super::validate::inertia_matrix;
+use crate::SimError;
+use crate::dynamics::{Loads, RigidBody, RigidState, rk4_step};
+use crate::env::{MU_EARTH_M3_S2, R_EARTH_EQ_M, circular_orbit_state};
+use crate::hardware::{AttitudeSensor, SensorNoise};
+use crate::log::mcap_log::McapLog;
+use gnc_core::attitude::{attitude_error, dcm_from_quat, euler312_from_quat, quat_from_euler312};
+use gnc_core::control::AttitudeLawParams;
+use gnc_core::fsw::{Fsw, FswParams, IdealTorque};
+use gnc_core::guidance::OrbitalHold;
+use gnc_core::{Quat, Vec3};
+use serde::Serialize;
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::Instant;
+
+/// Arc-seconds per radian.
+pub const ARCSEC_PER_RAD: f64 = 180.0 * 3600.0 / std::f64::consts::PI;
+
+/// How to run.
+#[derive(Default)]
+pub struct RunOptions<'a> {
+    /// Write `run.mcap` and `summary.json` here.
+    pub out_dir: Option<PathBuf>,
+    /// Overrides `simulation.seed`.
+    pub seed: Option<u64>,
+    /// Set to `true` (e.g. by Ctrl-C) to stop early; the log is closed cleanly.
+    pub stop: Option<Arc<AtomicBool>>,
+    /// Called with the completed fraction about every 0.5 %.
+    pub progress: Option<Box<dyn FnMut(f64) + 'a>>,
+    /// Keep the logged samples in memory ([`Series`]).
+    pub record_series: bool,
+}
+
+/// Figures of merit of an attitude run.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct AttitudeMetrics {
+    /// Statistics start here (s).
+    pub settle_after_s: f64,
+    /// RMS of the true error angle after settling (arcsec).
+    pub att_err_rms_arcsec: f64,
+    /// Maximum of the true error angle after settling (arcsec).
+    pub att_err_max_arcsec: f64,
+    /// RMS per 3-1-2 axis (roll, yaw, pitch) after settling (arcsec).
+    pub att_err_rms_axis_arcsec: [f64; 3],
+    /// Time the error angle last exceeded 60″ (s), NaN if never.
+    pub last_above_60_arcsec_s: f64,
+    /// Largest commanded torque component over the run (N·m).
+    pub max_torque_cmd_nm: f64,
+    /// Actuator momentum at the end (N·m·s, body axes).
+    pub final_h_body_nms: [f64; 3],
+    /// Minor frames with a non-nominal FSW status.
+    pub flagged_frames: u64,
+}
+
+/// What a run reports (also written as `summary.json`).
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct Summary {
+    /// Scenario name.
+    pub scenario: String,
+    /// Noise seed used.
+    pub seed: u64,
+    /// Simulated time reached (s).
+    pub sim_time_s: f64,
+    /// Wall-clock time of the run (s).
+    pub wall_time_s: f64,
+    /// `sim_time_s / wall_time_s`.
+    pub real_time_factor: f64,
+    /// True when stopped early.
+    pub interrupted: bool,
+    /// Minor frames executed.
+    pub frames: u64,
+    /// MCAP messages written (0 without a log).
+    pub messages_logged: u64,
+    /// The MCAP file, if any.
+    pub mcap_path: Option<String>,
+    /// Attitude metrics.
+    pub metrics: AttitudeMetrics,
+}
+
+/// Logged samples kept in memory (one row per logging instant).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Series {
+    pub t_s: Vec<f64>,
+    pub att_err_euler312_arcsec: Vec<[f64; 3]>,
+    pub att_err_angle_arcsec: Vec<f64>,
+    pub omega_body_rad_s: Vec<[f64; 3]>,
+    pub q_body_eci: Vec<[f64; 4]>,
+    pub h_body_nms: Vec<[f64; 3]>,
+    pub torque_cmd_body_nm: Vec<[f64; 3]>,
+    pub eps_f_rad: Vec<[f64; 3]>,
+    pub status: Vec<u16>,
+}
+
+/// Result of a run.
+#[derive(Clone, Debug)]
+pub struct RunOutput {
+    pub summary: Summary,
+    pub series: Series,
+}
+
+fn arr3(v: &Vec3) -> [f64; 3] {
+    [v.x, v.y, v.z]
+}
+fn arr4(q: &Quat) -> [f64; 4] {
+    [q.w, q.i, q.j, q.k]
+}
+
+fn deg(v: &[f64; 3]) -> Vec3 {
+    Vec3::new(v[0], v[1], v[2]).map(f64::to_radians)
+}
+
+/// Initial truth state: circular orbit, attitude offset from the orbital frame.
+fn initial_state(s: &Scenario) -> Result<RigidState, SimError> {
+    let o = &s.orbit;
+    let (r, v) = circular_orbit_state(
+        MU_EARTH_M3_S2,
+        R_EARTH_EQ_M + o.altitude_km * 1e3,
+        o.inclination_deg.to_radians(),
+        o.raan_deg.to_radians(),
+        o.arg_latitude_deg.to_radians(),
+    );
+    let hold = OrbitalHold::new(&Quat::identity())?;
+    let orb = hold.target(&r, &v).ok_or_else(|| SimError::Diverged {
+        t_s: 0.0,
+        what: "orbital frame undefined at the initial state".into(),
+    })?;
+    let a = &s.initial_attitude;
+    let axis = Vec3::from(a.axis_body).normalize();
+    let offset = gnc_core::attitude::quat_exp_rotation(&(axis * a.angle_deg.to_radians()));
+    let q = orb.q_target_eci * offset;
+    // Body rate = orbital-frame rate seen in body axes + the relative rate.
+    let omega = dcm_from_quat(&offset) * orb.omega_target_rad_s + deg(&a.rate_rel_orbital_deg_s);
+    Ok(RigidState {
+        r_eci_m: r,
+        v_eci_m_s: v,
+        q_body_eci: q,
+        omega_body_rad_s: omega,
+        h_body_nms: Vec3::zeros(),
+    })
+}
+
+fn finite_state(x: &RigidState) -> bool {
+    x.r_eci_m
+        .iter()
+        .chain(x.v_eci_m_s.iter())
+        .chain(x.omega_body_rad_s.iter())
+        .chain(x.h_body_nms.iter())
+        .all(|c| c.is_finite())
+        && x.q_body_eci.coords.iter().all(|c| c.is_finite())
+}
+
+/// Runs a validated scenario.
+pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError> {
+    let wall = Instant::now();
+    let seed = opts.seed.unwrap_or(s.simulation.seed);
+    let t_q = s.sensors.t_q_s;
+    let j = inertia_matrix(&s.spacecraft.inertia_kg_m2);
+    let body = RigidBody {
+        mass_kg: s.spacecraft.mass_kg,
+        inertia_kg_m2: j,
+        inertia_inv: j.try_inverse().ok_or(gnc_core::ParamError {
+            field: "spacecraft.inertia_kg_m2",
+            value: j.determinant(),
+            allowed: "invertible",
+        })?,
+        mu_m3_s2: MU_EARTH_M3_S2,
+        gravity_gradient: s.spacecraft.gravity_gradient,
+    };
+    let f = &s.fsw;
+    let law = AttitudeLawParams {
+        t_u_s: f.t_u_s,
+        tau1_s: f.tau1_s,
+        tau2_s: f.tau2_s,
+        k_per_s2: f.k_per_s2,
+        inertia_kg_m2: j,
+    };
+    let q_target_orb = quat_from_euler312(&deg(&f.target_euler312_deg));
+    let params = FswParams {
+        t_q_s: t_q,
+        t_f_s: f.t_f_s,
+        law,
+        q_body_orb_target: q_target_orb,
+    };
+    let Actuator::IdealTorque { max_torque_nm } = s.actuator;
+    let mut fsw = Fsw::new(&params, IdealTorque::new(max_torque_nm)?)?;
+    let truth_guidance = OrbitalHold::new(&q_target_orb)?;
+    let mut sensor = AttitudeSensor::new(
+        SensorNoise {
+            attitude_rad: s.sensors.attitude_noise_arcsec / ARCSEC_PER_RAD,
+            rate_rad_s: s.sensors.rate_noise_rad_s,
+            position_m: s.sensors.position_noise_m,
+            velocity_m_s: s.sensors.velocity_noise_m_s,
+        },
+        seed,
+    );
+
+    let mut log = match &opts.out_dir {
+        Some(dir) => {
+            std::fs::create_dir_all(dir).map_err(|e| SimError::Io {
+                path: dir.clone(),
+                source: e,
+            })?;
+            let mut log = McapLog::create(&dir.join("run.mcap"))?;
+            let ch = Channels::register(&mut log)?;
+            Some((log, ch))
+        }
+        None => None,
+    };
+
+    let mut x = initial_state(s)?;
+    let n_frames = (s.simulation.duration_s / t_q).round() as u64;
+    let sub_steps = (t_q / s.simulation.dt_dynamics_s).round().max(1.0) as u64;
+    let h = t_q / sub_steps as f64;
+    let log_every = (s.simulation.log_every_s / t_q).round().max(1.0) as u64;
+    let epoch_ns = (s.epoch.unix_utc_s * 1e9).round() as u64;
+    let settle = s.metrics.settle_after_s;
+    let progress_every = (n_frames / 200).max(1);
+
+    let mut stats = ErrorStats::default();
+    let mut series = Series::default();
+    let mut last_above_60 = f64::NAN;
+    let mut max_torque = 0.0_f64;
+    let mut flagged = 0_u64;
+    let mut interrupted = false;
+    let mut frames = 0_u64;
+    let mut t = 0.0;
+
+    for frame in 0..=n_frames {
+        t = frame as f64 * t_q;
+        let packet = sensor.measure(t, &x);
+        let out = fsw.step(&packet);
+        frames += 1;
+        if !out.telemetry.status.nominal() {
+            flagged += 1;
+        }
+        let torque = out.command;
+        max_torque = max_torque.max(torque.amax());
+
+        // True error against the same guidance programme, from the true state.
+        let (angle, axes) = match truth_guidance.target(&x.r_eci_m, &x.v_eci_m_s) {
+            Some(tgt) => {
+                let e = attitude_error(
+                    &x.q_body_eci,
+                    &x.omega_body_rad_s,
+                    &tgt.q_target_eci,
+                    &tgt.omega_target_rad_s,
+                );
+                let angle = 2.0 * e.q_err.imag().norm().atan2(e.q_err.w.abs()) * ARCSEC_PER_RAD;
+                (
+                    angle,
+                    arr3(&(euler312_from_quat(&e.q_err) * ARCSEC_PER_RAD)),
+                )
+            }
+            None => (f64::NAN, [f64::NAN; 3]),
+        };
+        if angle > 60.0 {
+            last_above_60 = t;
+        }
+        if t >= settle {
+            stats.add(angle, &axes);
+        }
+
+        if frame % log_every == 0 {
+            if let Some((log, ch)) = log.as_mut() {
+                let ts = epoch_ns + (t * 1e9).round() as u64;
+                log.write(
+                    ch.truth,
+                    ts,
+                    &TruthMsg {
+                        t_s: t,
+                        r_eci_m: arr3(&x.r_eci_m),
+                        v_eci_m_s: arr3(&x.v_eci_m_s),
+                        q_body_eci: arr4(&x.q_body_eci),
+                        omega_body_rad_s: arr3(&x.omega_body_rad_s),
+                        h_body_nms: arr3(&x.h_body_nms),
+                        att_err_euler312_arcsec: axes,
+                        att_err_angle_arcsec: angle,
+                    },
+                )?;
+                log.write(
+                    ch.sensor,
+                    ts,
+                    &SensorMsg {
+                        t_s: t,
+                        q_body_eci: arr4(&packet.q_body_eci),
+                        omega_body_rad_s: arr3(&packet.omega_body_rad_s),
+                        r_eci_m: arr3(&packet.r_eci_m),
+                        v_eci_m_s: arr3(&packet.v_eci_m_s),
+                        h_body_nms: arr3(&packet.h_body_nms),
+                    },
+                )?;
+                let tm = &out.telemetry;
+                log.write(
+                    ch.fsw,
+                    ts,
+                    &FswMsg {
+                        t_s: t,
+                        frame: tm.frame,
+                        control_frame: tm.control_frame,
+                        q_err: arr4(&tm.q_err),
+                        delta_phi_rad: arr3(&tm.delta_phi_rad),
+                        delta_omega_rad_s: arr3(&tm.delta_omega_rad_s),
+                        eps_f_rad: arr3(&tm.eps_f_rad),
+                        m_tilde_rad_s2: arr3(&tm.m_tilde_rad_s2),
+                        torque_required_body_nm: arr3(&tm.torque_required_body_nm),
+                        status: tm.status.0,
+                    },
+                )?;
+                log.write(
+                    ch.actuator,
+                    ts,
+                    &ActuatorMsg {
+                        t_s: t,
+                        torque_cmd_body_nm: arr3(&torque),
+                        h_body_nms: arr3(&x.h_body_nms),
+                        limited: tm.status.has(gnc_core::fsw::FswStatus::ACTUATOR_LIMITED),
+                    },
+                )?;
+            }
+            if opts.record_series {
+                series.t_s.push(t);
+                series.att_err_euler312_arcsec.push(axes);
+                series.att_err_angle_arcsec.push(angle);
+                series.omega_body_rad_s.push(arr3(&x.omega_body_rad_s));
+                series.q_body_eci.push(arr4(&x.q_body_eci));
+                series.h_body_nms.push(arr3(&x.h_body_nms));
+                series.torque_cmd_body_nm.push(arr3(&torque));
+                series.eps_f_rad.push(arr3(&out.telemetry.eps_f_rad));
+                series.status.push(out.telemetry.status.0);
+            }
+        }
+        if frame == n_frames {
+            break;
+        }
+        if opts
+            .stop
+            .as_ref()
+            .is_some_and(|s| s.load(Ordering::Relaxed))
+        {
+            interrupted = true;
+            break;
+        }
+        if frame % progress_every == 0 {
+            if let Some(p) = opts.progress.as_mut() {
+                p(frame as f64 / n_frames as f64);
+            }
+        }
+
+        let loads = Loads {
+            torque_actuator_body_nm: torque,
+            force_body_n: Vec3::zeros(),
+        };
+        for _ in 0..sub_steps {
+            x = rk4_step(&body, &x, &loads, h);
+        }
+        if !finite_state(&x) {
+            // The log (dropped on return) keeps every message written so far.
+            return Err(SimError::Diverged {
+                t_s: t + t_q,
+                what: "non-finite truth state".into(),
+            });
+        }
+    }
+    if let Some(p) = opts.progress.as_mut() {
+        p(1.0);
+    }
+
+    let (messages, mcap_path) = match log {
+        Some((log, _)) => {
+            let path = log.path().display().to_string();
+            (log.finish()?, Some(path))
+        }
+        None => (0, None),
+    };
+    let wall_s = wall.elapsed().as_secs_f64();
+    let summary = Summary {
+        scenario: s.name.clone(),
+        seed,
+        sim_time_s: t,
+        wall_time_s: wall_s,
+        real_time_factor: if wall_s > 0.0 {
+            t / wall_s
+        } else {
+            f64::INFINITY
+        },
+        interrupted,
+        frames,
+        messages_logged: messages,
+        mcap_path,
+        metrics: AttitudeMetrics {
+            settle_after_s: settle,
+            att_err_rms_arcsec: stats.rms_angle(),
+            att_err_max_arcsec: stats.max_angle(),
+            att_err_rms_axis_arcsec: stats.rms_axis(),
+            last_above_60_arcsec_s: last_above_60,
+            max_torque_cmd_nm: max_torque,
+            final_h_body_nms: arr3(&x.h_body_nms),
+            flagged_frames: flagged,
+        },
+    };
+    if let Some(dir) = &opts.out_dir {
+        let path = dir.join("summary.json");
+        let text = serde_json::to_string_pretty(&summary).unwrap_or_default();
+        std::fs::write(&path, text).map_err(|e| SimError::Io { path, source: e })?;
+    }
+    Ok(RunOutput { summary, series })
+}

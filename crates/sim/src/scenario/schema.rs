@@ -1,0 +1,282 @@
+//! The scenario file schema (TOML; also accepted as JSON from Python).
+//!
+//! Units are in the field names. Angles are in degrees or arc-seconds here, at the edge,
+//! and converted to radians when the run is built. Unknown fields are errors.
+use serde::{Deserialize, Serialize};
+
+/// A whole scenario.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// Short identifier, used for output names.
+    pub name: String,
+    /// What the scenario shows.
+    #[serde(default)]
+    pub description: String,
+    /// Start epoch (UTC); MCAP timestamps are this epoch + simulation time.
+    #[serde(default)]
+    pub epoch: Epoch,
+    /// Durations and steps.
+    pub simulation: Simulation,
+    /// Mass properties.
+    pub spacecraft: Spacecraft,
+    /// Initial orbit.
+    pub orbit: CircularOrbit,
+    /// Initial attitude and rate relative to the orbital frame.
+    #[serde(default)]
+    pub initial_attitude: InitialAttitude,
+    /// Sensor noise and the minor-frame period.
+    #[serde(default)]
+    pub sensors: Sensors,
+    /// Flight-software tuning.
+    #[serde(default)]
+    pub fsw: FswConfig,
+    /// Torque actuator.
+    #[serde(default)]
+    pub actuator: Actuator,
+    /// Which figures of merit to compute.
+    #[serde(default)]
+    pub metrics: Metrics,
+}
+
+/// Start epoch.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Epoch {
+    /// Seconds since 1970-01-01T00:00:00 UTC (default: EO epoch 2015-01-22T08:00:00Z).
+    #[serde(default = "default_epoch")]
+    pub unix_utc_s: f64,
+}
+
+fn default_epoch() -> f64 {
+    1_421_913_600.0
+}
+
+impl Default for Epoch {
+    fn default() -> Self {
+        Self {
+            unix_utc_s: default_epoch(),
+        }
+    }
+}
+
+/// Durations and steps.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Simulation {
+    /// Simulated time span (s).
+    pub duration_s: f64,
+    /// Dynamics integration step (s); must divide `sensors.t_q_s`.
+    #[serde(default = "default_dt")]
+    pub dt_dynamics_s: f64,
+    /// Logging period (s); a multiple of `sensors.t_q_s`.
+    #[serde(default = "default_log_every")]
+    pub log_every_s: f64,
+    /// Random seed of the sensor noise (the CLI's `--seed` overrides it).
+    #[serde(default)]
+    pub seed: u64,
+}
+
+fn default_dt() -> f64 {
+    0.125
+}
+fn default_log_every() -> f64 {
+    0.25
+}
+
+/// Mass properties.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Spacecraft {
+    /// Mass (kg).
+    pub mass_kg: f64,
+    /// Inertia about the centre of mass, body axes (kg·m²), rows.
+    pub inertia_kg_m2: [[f64; 3]; 3],
+    /// Include the gravity-gradient torque.
+    #[serde(default = "yes")]
+    pub gravity_gradient: bool,
+}
+
+fn yes() -> bool {
+    true
+}
+
+/// A circular orbit.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct CircularOrbit {
+    /// Altitude above the equatorial radius (km).
+    pub altitude_km: f64,
+    /// Inclination (deg).
+    pub inclination_deg: f64,
+    /// Right ascension of the ascending node (deg).
+    pub raan_deg: f64,
+    /// Argument of latitude at the start (deg).
+    #[serde(default)]
+    pub arg_latitude_deg: f64,
+}
+
+/// Initial attitude: a rotation `angle_deg` about `axis_body` away from the orbital frame.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct InitialAttitude {
+    /// Rotation axis (body axes, normalised here).
+    #[serde(default = "default_axis")]
+    pub axis_body: [f64; 3],
+    /// Rotation angle (deg).
+    #[serde(default)]
+    pub angle_deg: f64,
+    /// Body rate relative to the orbital frame (deg/s, body axes).
+    #[serde(default)]
+    pub rate_rel_orbital_deg_s: [f64; 3],
+}
+
+fn default_axis() -> [f64; 3] {
+    [1.0, 0.0, 0.0]
+}
+
+impl Default for InitialAttitude {
+    fn default() -> Self {
+        Self {
+            axis_body: default_axis(),
+            angle_deg: 0.0,
+            rate_rel_orbital_deg_s: [0.0; 3],
+        }
+    }
+}
+
+/// Sensors.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Sensors {
+    /// Minor frame: measurement and filter period `T_q` (s).
+    #[serde(default = "default_t_q")]
+    pub t_q_s: f64,
+    /// Attitude noise, 1σ per axis (arc-seconds).
+    #[serde(default = "default_att_noise")]
+    pub attitude_noise_arcsec: f64,
+    /// Body-rate noise, 1σ per axis (rad/s).
+    #[serde(default = "default_rate_noise")]
+    pub rate_noise_rad_s: f64,
+    /// GNSS position noise, 1σ per axis (m).
+    #[serde(default)]
+    pub position_noise_m: f64,
+    /// GNSS velocity noise, 1σ per axis (m/s).
+    #[serde(default)]
+    pub velocity_noise_m_s: f64,
+}
+
+fn default_t_q() -> f64 {
+    0.125
+}
+fn default_att_noise() -> f64 {
+    3.0
+}
+fn default_rate_noise() -> f64 {
+    1e-6
+}
+
+impl Default for Sensors {
+    fn default() -> Self {
+        Self {
+            t_q_s: default_t_q(),
+            attitude_noise_arcsec: default_att_noise(),
+            rate_noise_rad_s: default_rate_noise(),
+            position_noise_m: 0.0,
+            velocity_noise_m_s: 0.0,
+        }
+    }
+}
+
+/// Flight-software tuning (SPEC §5). Defaults: the EO tuning of `gnc-core`.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct FswConfig {
+    /// Control period `T_u` (s), a multiple of `sensors.t_q_s`.
+    #[serde(default = "default_t_u")]
+    pub t_u_s: f64,
+    /// Error-filter time constant `T_f` (s; 0 = none).
+    #[serde(default = "default_t_f")]
+    pub t_f_s: f64,
+    /// Lead time constants `τ1` (s).
+    #[serde(default = "default_tau1")]
+    pub tau1_s: [f64; 3],
+    /// Lag time constants `τ2` (s).
+    #[serde(default = "default_tau2")]
+    pub tau2_s: [f64; 3],
+    /// Gains `k` (s⁻²).
+    #[serde(default = "default_k")]
+    pub k_per_s2: [f64; 3],
+    /// Held attitude relative to the orbital frame, 3-1-2 angles (roll, yaw, pitch; deg).
+    #[serde(default)]
+    pub target_euler312_deg: [f64; 3],
+}
+
+fn default_t_u() -> f64 {
+    0.25
+}
+fn default_t_f() -> f64 {
+    0.25
+}
+fn default_tau1() -> [f64; 3] {
+    [7.9; 3]
+}
+fn default_tau2() -> [f64; 3] {
+    [0.79; 3]
+}
+fn default_k() -> [f64; 3] {
+    [0.0506; 3]
+}
+
+impl Default for FswConfig {
+    fn default() -> Self {
+        Self {
+            t_u_s: default_t_u(),
+            t_f_s: default_t_f(),
+            tau1_s: default_tau1(),
+            tau2_s: default_tau2(),
+            k_per_s2: default_k(),
+            target_euler312_deg: [0.0; 3],
+        }
+    }
+}
+
+/// Torque actuator choice.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields, tag = "kind", rename_all = "snake_case")]
+pub enum Actuator {
+    /// An ideal momentum-exchange torque source limited per axis.
+    IdealTorque {
+        /// Per-axis torque limit (N·m).
+        max_torque_nm: f64,
+    },
+}
+
+impl Default for Actuator {
+    fn default() -> Self {
+        Self::IdealTorque {
+            max_torque_nm: 20.0,
+        }
+    }
+}
+
+/// Figures of merit.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Metrics {
+    /// Attitude-error statistics are taken from this time on (s).
+    #[serde(default = "default_settle")]
+    pub settle_after_s: f64,
+}
+
+fn default_settle() -> f64 {
+    200.0
+}
+
+impl Default for Metrics {
+    fn default() -> Self {
+        Self {
+            settle_after_s: default_settle(),
+        }
+    }
+}
