@@ -1,1 +1,94 @@
-fn main() {}
+//! Criterion benches of the flight laws (issue 2 target: fsw minor frame ≤ 1 µs).
+use criterion::{Criterion, criterion_group, criterion_main};
+use gnc_core::attitude::{
+    dcm_from_quat, euler312_from_quat, mrp_from_quat, quat_from_dcm, quat_from_euler312,
+    quat_from_mrp, quat_propagate,
+};
+use gnc_core::control::{AttitudeLaw, AttitudeLawInput, AttitudeLawParams};
+use gnc_core::fsw::{Fsw, FswParams, IdealTorque, SensorPacket};
+use gnc_core::{Mat3, Quat, Vec3};
+use std::hint::black_box;
+
+fn inertia() -> Mat3 {
+    Mat3::from_diagonal(&Vec3::new(1200.0, 1000.0, 800.0))
+}
+
+fn packet(t: f64) -> SensorPacket {
+    let w = 1.1e-3;
+    SensorPacket {
+        t_s: t,
+        q_body_eci: Quat::new(0.9, 0.1, 0.2, 0.3).normalize(),
+        omega_body_rad_s: Vec3::new(1e-4, -2e-4, w),
+        r_eci_m: Vec3::new(6.978e6 * (w * t).cos(), 6.978e6 * (w * t).sin(), 0.0),
+        v_eci_m_s: Vec3::new(-7.56e3 * (w * t).sin(), 7.56e3 * (w * t).cos(), 0.0),
+        h_body_nms: Vec3::new(0.1, 0.2, 0.3),
+    }
+}
+
+fn bench_law(c: &mut Criterion) {
+    let mut law = AttitudeLaw::new(&AttitudeLawParams::eo_default(inertia())).unwrap();
+    let input = AttitudeLawInput {
+        eps_f_rad: Vec3::new(1e-4, -2e-4, 3e-5),
+        omega_body_rad_s: Vec3::new(1e-3, 2e-3, -1e-3),
+        h_body_nms: Vec3::new(2.5, 0.4, 0.8),
+        c_e: Mat3::identity(),
+        omega_target_rad_s: Vec3::new(0.0, 0.0, 1.1e-3),
+        omega_dot_target_rad_s2: Vec3::zeros(),
+    };
+    c.bench_function("attitude_law_step", |b| {
+        b.iter(|| law.step(black_box(&input)))
+    });
+}
+
+fn bench_fsw(c: &mut Criterion) {
+    let params = FswParams {
+        t_q_s: 0.125,
+        t_f_s: 0.25,
+        law: AttitudeLawParams::eo_default(inertia()),
+        q_body_orb_target: Quat::identity(),
+    };
+    let mut fsw = Fsw::new(&params, IdealTorque::new(20.0).unwrap()).unwrap();
+    let pk = packet(100.0);
+    // Two consecutive calls: one control frame + one filter-only frame (T_u = 2 T_q).
+    c.bench_function("fsw_minor_frame_pair", |b| {
+        b.iter(|| {
+            let a = fsw.step(black_box(&pk));
+            let b2 = fsw.step(black_box(&pk));
+            (a.command, b2.command)
+        })
+    });
+}
+
+fn bench_conversions(c: &mut Criterion) {
+    let q = Quat::new(0.9, 0.1, 0.2, 0.3).normalize();
+    let sigma = mrp_from_quat(&q);
+    let ang = euler312_from_quat(&q);
+    let cm = dcm_from_quat(&q);
+    let mut g = c.benchmark_group("attitude_conversions");
+    g.bench_function("mrp_from_quat", |b| b.iter(|| mrp_from_quat(black_box(&q))));
+    g.bench_function("quat_from_mrp", |b| {
+        b.iter(|| quat_from_mrp(black_box(&sigma)))
+    });
+    g.bench_function("euler312_from_quat", |b| {
+        b.iter(|| euler312_from_quat(black_box(&q)))
+    });
+    g.bench_function("quat_from_euler312", |b| {
+        b.iter(|| quat_from_euler312(black_box(&ang)))
+    });
+    g.bench_function("quat_from_dcm", |b| {
+        b.iter(|| quat_from_dcm(black_box(&cm)))
+    });
+    g.bench_function("quat_propagate", |b| {
+        b.iter(|| {
+            quat_propagate(
+                black_box(&q),
+                black_box(&Vec3::new(1e-3, 2e-3, 3e-3)),
+                0.125,
+            )
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench_law, bench_fsw, bench_conversions);
+criterion_main!(benches);

@@ -212,20 +212,23 @@ pub struct FswConfig {
     pub target_euler312_deg: [f64; 3],
 }
 
+fn eo_law() -> gnc_core::control::AttitudeLawParams {
+    gnc_core::control::AttitudeLawParams::eo_default(gnc_core::Mat3::identity())
+}
 fn default_t_u() -> f64 {
-    0.25
+    eo_law().t_u_s
 }
 fn default_t_f() -> f64 {
     0.25
 }
 fn default_tau1() -> [f64; 3] {
-    [7.9; 3]
+    eo_law().tau1_s
 }
 fn default_tau2() -> [f64; 3] {
-    [0.79; 3]
+    eo_law().tau2_s
 }
 fn default_k() -> [f64; 3] {
-    [0.0506; 3]
+    eo_law().k_per_s2
 }
 
 impl Default for FswConfig {

@@ -1,0 +1,133 @@
+//! Conversions between Python array-likes and the fixed-size `gnc-core` types.
+//!
+//! Every input goes through `numpy.asarray(x, dtype=float64)` (lists, tuples and arrays of
+//! any numeric dtype are accepted), then its shape is checked. A wrong shape, a value that
+//! numpy cannot turn into float64, or (where the function requires it) a non-finite entry
+//! raises `ValueError` naming the argument and the expected shape.
+use gnc_core::{Mat3, Quat, Vec3};
+use numpy::ndarray::Array2;
+use numpy::{AllowTypeChange, IntoPyArray, PyArray1, PyArray2, PyArrayLikeDyn, PyUntypedArray};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+
+/// Whether non-finite entries are refused.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Finite {
+    /// NaN or ±inf → `ValueError`.
+    Required,
+    /// Passed through (the flight software screens its own inputs).
+    Allowed,
+}
+
+fn shape_text(shape: &[usize]) -> String {
+    match shape {
+        [n] => format!("({n},)"),
+        _ => {
+            let parts: Vec<String> = shape.iter().map(usize::to_string).collect();
+            format!("({})", parts.join(", "))
+        }
+    }
+}
+
+/// The entries of `obj` (row-major) after checking that its shape is `expected`.
+fn read(
+    obj: &Bound<'_, PyAny>,
+    name: &str,
+    expected: &[usize],
+    finite: Finite,
+) -> PyResult<Vec<f64>> {
+    let want = shape_text(expected);
+    let arr = obj
+        .extract::<PyArrayLikeDyn<'_, f64, AllowTypeChange>>()
+        .map_err(|e| {
+            PyValueError::new_err(format!(
+                "argument `{name}`: expected a float64 array of shape {want}; \
+                 cannot convert the value ({e})"
+            ))
+        })?;
+    let view = arr.as_array();
+    if view.shape() != expected {
+        return Err(PyValueError::new_err(format!(
+            "argument `{name}`: expected a float64 array of shape {want}, got shape {}",
+            shape_text(view.shape())
+        )));
+    }
+    let values: Vec<f64> = view.iter().copied().collect();
+    if finite == Finite::Required && !values.iter().all(|x| x.is_finite()) {
+        return Err(PyValueError::new_err(format!(
+            "argument `{name}`: expected a finite float64 array of shape {want}, \
+             got non-finite entries {values:?}"
+        )));
+    }
+    Ok(values)
+}
+
+/// A 3-vector from an array-like of shape `(3,)`.
+pub fn vec3(obj: &Bound<'_, PyAny>, name: &str, finite: Finite) -> PyResult<Vec3> {
+    let v = read(obj, name, &[3], finite)?;
+    Ok(Vec3::from_iterator(v))
+}
+
+/// A 3-vector from either a scalar (broadcast to all axes) or an array-like of shape `(3,)`.
+pub fn vec3_or_scalar(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec3> {
+    let scalar = if obj.cast::<PyUntypedArray>().is_err() {
+        obj.extract::<f64>().ok()
+    } else {
+        None
+    };
+    if let Some(x) = scalar {
+        if !x.is_finite() {
+            return Err(PyValueError::new_err(format!(
+                "argument `{name}`: expected a finite float or a float64 array of shape (3,), got {x}"
+            )));
+        }
+        return Ok(Vec3::repeat(x));
+    }
+    vec3(obj, name, Finite::Required)
+}
+
+/// A quaternion (scalar first, `(λ0, λ1, λ2, λ3)`) from an array-like of shape `(4,)`.
+pub fn quat(obj: &Bound<'_, PyAny>, name: &str, finite: Finite) -> PyResult<Quat> {
+    let v = read(obj, name, &[4], finite)?;
+    match v.as_slice() {
+        [w, x, y, z] => Ok(Quat::new(*w, *x, *y, *z)),
+        _ => Err(PyValueError::new_err(format!(
+            "argument `{name}`: expected shape (4,)"
+        ))),
+    }
+}
+
+/// A 3×3 matrix from an array-like of shape `(3, 3)` (rows).
+pub fn mat3(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Mat3> {
+    let v = read(obj, name, &[3, 3], Finite::Required)?;
+    Ok(Mat3::from_row_iterator(v))
+}
+
+/// `ndarray(3)` of a 3-vector.
+pub fn vec3_out<'py>(py: Python<'py>, v: &Vec3) -> Bound<'py, PyArray1<f64>> {
+    PyArray1::from_slice(py, &[v.x, v.y, v.z])
+}
+
+/// `ndarray(4)` of a quaternion, scalar first.
+pub fn quat_out<'py>(py: Python<'py>, q: &Quat) -> Bound<'py, PyArray1<f64>> {
+    PyArray1::from_slice(py, &[q.w, q.i, q.j, q.k])
+}
+
+/// `ndarray(3, 3)` of a matrix (row-major, `out[i, j] = m[(i, j)]`).
+pub fn mat3_out<'py>(py: Python<'py>, m: &Mat3) -> Bound<'py, PyArray2<f64>> {
+    let rows: Vec<f64> = (0..3)
+        .flat_map(|i| (0..3).map(move |j| (i, j)))
+        .map(|(i, j)| m[(i, j)])
+        .collect();
+    rows_out(py, rows, 3)
+}
+
+/// `ndarray(n, width)` from row-major values (`values.len()` must be a multiple of `width`).
+pub fn rows_out<'py>(py: Python<'py>, values: Vec<f64>, width: usize) -> Bound<'py, PyArray2<f64>> {
+    let n = values.len() / width.max(1);
+    match Array2::from_shape_vec((n, width), values) {
+        Ok(a) => a.into_pyarray(py),
+        // Unreachable for the callers' shapes; an empty array is the safe fallback.
+        Err(_) => Array2::<f64>::zeros((0, width)).into_pyarray(py),
+    }
+}

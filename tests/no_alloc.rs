@@ -1,0 +1,88 @@
+//! Every `gnc-core` step runs without touching the heap: a counting global allocator
+//! counts allocations made on this thread while the flight laws step.
+use gnc_core::attitude::{euler312_from_quat, mrp_from_quat, quat_from_mrp, quat_propagate};
+use gnc_core::control::AttitudeLawParams;
+use gnc_core::fsw::{Fsw, FswParams, IdealTorque, SensorPacket};
+use gnc_core::{Mat3, Quat, Vec3};
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::sync::atomic::{AtomicU64, Ordering};
+
+struct Counting;
+static ALLOCS: AtomicU64 = AtomicU64::new(0);
+thread_local! { static ARMED: Cell<bool> = const { Cell::new(false) }; }
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        if ARMED.with(|a| a.get()) {
+            ALLOCS.fetch_add(1, Ordering::Relaxed);
+        }
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn counted<R>(f: impl FnOnce() -> R) -> (R, u64) {
+    let before = ALLOCS.load(Ordering::Relaxed);
+    ARMED.with(|a| a.set(true));
+    let r = f();
+    ARMED.with(|a| a.set(false));
+    (r, ALLOCS.load(Ordering::Relaxed) - before)
+}
+
+#[test]
+fn the_counter_sees_an_allocation() {
+    // The instrument works: a Vec allocates once.
+    let (_v, n) = counted(|| std::hint::black_box(vec![1u8; 16]));
+    assert_eq!(n, 1);
+}
+
+#[test]
+fn fsw_and_attitude_functions_do_not_allocate() {
+    let j = Mat3::from_diagonal(&Vec3::new(1200.0, 1000.0, 800.0));
+    let params = FswParams {
+        t_q_s: 0.125,
+        t_f_s: 0.25,
+        law: AttitudeLawParams::eo_default(j),
+        q_body_orb_target: Quat::identity(),
+    };
+    let ((), n) = counted(|| {
+        let mut fsw = Fsw::new(&params, IdealTorque::new(20.0).unwrap()).unwrap();
+        let mut q = Quat::new(0.9, 0.1, 0.2, 0.3).normalize();
+        let mut sum = 0.0;
+        for s in 0..20_000u32 {
+            let t = f64::from(s) * 0.125;
+            q = quat_propagate(&q, &Vec3::new(1e-3, -2e-3, 5e-4), 0.125);
+            let sigma = mrp_from_quat(&q);
+            sum += euler312_from_quat(&quat_from_mrp(&sigma)).x;
+            let packet = SensorPacket {
+                t_s: t,
+                q_body_eci: if s % 977 == 0 {
+                    Quat::new(f64::NAN, 0.0, 0.0, 0.0)
+                } else {
+                    q
+                },
+                omega_body_rad_s: Vec3::new(0.0, 0.0, 1.1e-3),
+                r_eci_m: Vec3::new(
+                    6.978e6 * (1.1e-3 * t).cos(),
+                    6.978e6 * (1.1e-3 * t).sin(),
+                    0.0,
+                ),
+                v_eci_m_s: Vec3::new(
+                    -7.56e3 * (1.1e-3 * t).sin(),
+                    7.56e3 * (1.1e-3 * t).cos(),
+                    0.0,
+                ),
+                h_body_nms: Vec3::new(0.1, 0.2, 0.3),
+            };
+            sum += std::hint::black_box(fsw.step(&packet)).command.x;
+        }
+        std::hint::black_box(sum);
+    });
+    assert_eq!(n, 0, "gnc-core allocated {n} times");
+}
