@@ -10,10 +10,18 @@ fn check(p: LoopParams, label: &str) {
     let a = analyse_loop(&p).unwrap();
     eprintln!(
         "{label}: spectral radius {:.4}, PM {:.2}° at {:.4} rad/s, GM {:.2} dB at {:.4} rad/s",
-        a.spectral_radius, a.phase_margin_deg, a.gain_crossover_rad_s, a.gain_margin_db, a.phase_crossover_rad_s
+        a.spectral_radius,
+        a.phase_margin_deg,
+        a.gain_crossover_rad_s,
+        a.gain_margin_db,
+        a.phase_crossover_rad_s
     );
     assert!(a.stable, "{label}: unstable");
-    assert!(a.phase_margin_deg >= 30.0, "{label}: PM {}", a.phase_margin_deg);
+    assert!(
+        a.phase_margin_deg >= 30.0,
+        "{label}: PM {}",
+        a.phase_margin_deg
+    );
     assert!(a.gain_margin_db >= 6.0, "{label}: GM {}", a.gain_margin_db);
 }
 

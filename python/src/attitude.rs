@@ -45,7 +45,10 @@ pub fn quat_mul<'py>(
 /// -------
 /// numpy.ndarray, shape (4,)
 #[pyfunction]
-pub fn quat_conj<'py>(py: Python<'py>, q: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+pub fn quat_conj<'py>(
+    py: Python<'py>,
+    q: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let q = quat(q, "q", Finite::Required)?;
     Ok(quat_out(py, &att::quat_conj(&q)))
 }
@@ -458,6 +461,9 @@ pub fn orbital_frame<'py>(
     let d = PyDict::new(py);
     d.set_item("q_orb_eci", quat_out(py, &o.q_orb_eci))?;
     d.set_item("omega_orb_rad_s", vec3_out(py, &o.omega_orb_rad_s))?;
-    d.set_item("omega_dot_orb_rad_s2", vec3_out(py, &o.omega_dot_orb_rad_s2))?;
+    d.set_item(
+        "omega_dot_orb_rad_s2",
+        vec3_out(py, &o.omega_dot_orb_rad_s2),
+    )?;
     Ok(d)
 }

@@ -16,6 +16,9 @@ pub fn param_err(e: ParamError) -> PyErr {
     PyValueError::new_err(e.to_string())
 }
 
+/// Two arrays of shape (3,) returned together.
+type Pair<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
+
 fn arr3(v: &Vec3) -> [f64; 3] {
     [v.x, v.y, v.z]
 }
@@ -245,7 +248,7 @@ impl PyAttitudeLaw {
         c_e: Option<&Bound<'py, PyAny>>,
         omega_target_rad_s: Option<&Bound<'py, PyAny>>,
         omega_dot_target_rad_s2: Option<&Bound<'py, PyAny>>,
-    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
+    ) -> PyResult<Pair<'py>> {
         let c_e = match c_e {
             Some(c) if !c.is_none() => mat3(c, "c_e")?,
             _ => Mat3::identity(),
@@ -343,11 +346,7 @@ impl PyFsw {
         target_euler312_deg: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let law = law_params(t_u_s, tau1_s, tau2_s, k_per_s2, inertia_kg_m2)?;
-        let target = opt_vec3(
-            target_euler312_deg,
-            "target_euler312_deg",
-            Finite::Required,
-        )?;
+        let target = opt_vec3(target_euler312_deg, "target_euler312_deg", Finite::Required)?;
         let params = FswParams {
             t_q_s,
             t_f_s,

@@ -167,8 +167,8 @@ pub fn run<'py>(
     out_dir: Option<PathBuf>,
 ) -> PyResult<(String, Bound<'py, PyDict>)> {
     let seed = seed_arg(seed)?;
-    let scenario = parse_json(scenario_json, source_name)
-        .map_err(|e| PyValueError::new_err(e.to_string()))?;
+    let scenario =
+        parse_json(scenario_json, source_name).map_err(|e| PyValueError::new_err(e.to_string()))?;
     let out = run_detached(py, &scenario, seed, out_dir)?;
     outputs(py, &out)
 }
@@ -268,8 +268,8 @@ pub fn load_scenario_file(path: PathBuf) -> PyResult<String> {
 #[pyfunction]
 #[pyo3(signature = (scenario_json, source_name="<dict>"))]
 pub fn validate_scenario_json(scenario_json: &str, source_name: &str) -> PyResult<String> {
-    let s = parse_json(scenario_json, source_name)
-        .map_err(|e| PyValueError::new_err(e.to_string()))?;
+    let s =
+        parse_json(scenario_json, source_name).map_err(|e| PyValueError::new_err(e.to_string()))?;
     to_json(&s)
 }
 

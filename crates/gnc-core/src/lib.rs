@@ -23,6 +23,7 @@
 extern crate std;
 
 pub mod attitude;
+pub mod cmg;
 pub mod control;
 pub mod discrete;
 pub mod error;

@@ -121,6 +121,8 @@ impl McapLog {
             .disable_seeking(true)
             // Single-threaded zstd: deterministic bytes, no worker threads per log.
             .compression_threads(0)
+            // zstd level 1: ~3× faster than the default on JSON telemetry, little size cost.
+            .compression_level(1)
             .library(format!(
                 "gnc-sim/{} ({})",
                 env!("CARGO_PKG_VERSION"),

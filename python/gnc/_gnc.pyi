@@ -1,0 +1,137 @@
+"""Type stubs of the native module ``gnc._gnc`` (Rust, pyo3; see python/src/)."""
+
+import os
+from typing import Any, Dict, Optional, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+_F64 = npt.NDArray[np.float64]
+_Arr = npt.ArrayLike
+_Path = Union[str, "os.PathLike[str]"]
+_Vec3OrScalar = Union[float, npt.ArrayLike]
+
+__version__: str
+ARCSEC_PER_RAD: float
+DEFAULT_SCENARIO_TOML: str
+STATUS_ATTITUDE_INVALID: int
+STATUS_NAVIGATION_INVALID: int
+STATUS_LAW_INVALID: int
+STATUS_ACTUATOR_LIMITED: int
+STATUS_SAFE_COMMAND: int
+
+# Attitude (SPEC §1). Quaternions: shape (4,), scalar first (λ0, λ1, λ2, λ3).
+def quat_mul(a: _Arr, b: _Arr) -> _F64: ...
+def quat_conj(q: _Arr) -> _F64: ...
+def quat_normalize(q: _Arr) -> _F64: ...
+def quat_rate(q: _Arr, omega_body_rad_s: _Arr) -> _F64: ...
+def quat_propagate(q: _Arr, omega_body_rad_s: _Arr, dt_s: float) -> _F64: ...
+def quat_exp_rotation(theta_rad: _Arr) -> _F64: ...
+def skew(a: _Arr) -> _F64: ...
+def dcm_from_quat(q: _Arr) -> _F64: ...
+def quat_from_dcm(c: _Arr) -> _F64: ...
+def euler312_from_quat(q: _Arr) -> _F64: ...
+def quat_from_euler312(angles_rad: _Arr) -> _F64: ...
+def mrp_from_quat(q: _Arr) -> _F64: ...
+def quat_from_mrp(sigma: _Arr) -> _F64: ...
+def mrp_shadow(sigma: _Arr) -> _F64: ...
+def mrp_switch(sigma: _Arr) -> _F64: ...
+def mrp_rate(sigma: _Arr, omega_body_rad_s: _Arr) -> _F64: ...
+def attitude_error(
+    q_body_eci: _Arr,
+    omega_body_rad_s: _Arr,
+    q_target_eci: _Arr,
+    omega_target_rad_s: _Arr,
+) -> Dict[str, _F64]:
+    """Keys: ``q_err`` (4,), ``delta_phi_rad`` (3,), ``c_e`` (3, 3), ``delta_omega_rad_s`` (3,)."""
+    ...
+
+def orbital_frame(
+    r_eci_m: _Arr, v_eci_m_s: _Arr, a_eci_m_s2: Optional[_Arr] = None
+) -> Dict[str, _F64]:
+    """Keys: ``q_orb_eci`` (4,), ``omega_orb_rad_s`` (3,), ``omega_dot_orb_rad_s2`` (3,)."""
+    ...
+
+# Laws (SPEC §5).
+class ErrorFilter:
+    def __init__(self, t_q_s: float, t_f_s: float) -> None: ...
+    def step(self, e: _Arr) -> _F64: ...
+    def prime(self, e: _Arr) -> None: ...
+    @property
+    def b1(self) -> float: ...
+    @property
+    def state(self) -> _F64: ...
+    @property
+    def t_q_s(self) -> float: ...
+    @property
+    def t_f_s(self) -> float: ...
+
+class AttitudeLaw:
+    def __init__(
+        self,
+        t_u_s: float,
+        tau1_s: _Vec3OrScalar,
+        tau2_s: _Vec3OrScalar,
+        k_per_s2: _Vec3OrScalar,
+        inertia_kg_m2: _Arr,
+    ) -> None: ...
+    def coefficients(self) -> Dict[str, _F64]:
+        """Keys ``a``, ``b``, ``p``, ``c``: arrays of shape (3,)."""
+        ...
+    def step(
+        self,
+        eps_f_rad: _Arr,
+        omega_body_rad_s: _Arr,
+        h_body_nms: Optional[_Arr] = None,
+        c_e: Optional[_Arr] = None,
+        omega_target_rad_s: Optional[_Arr] = None,
+        omega_dot_target_rad_s2: Optional[_Arr] = None,
+    ) -> Tuple[_F64, _F64]:
+        """Returns ``(m_tilde_rad_s2, torque_body_nm)``."""
+        ...
+    @property
+    def state(self) -> _F64: ...
+    def reset(self) -> None: ...
+
+class Fsw:
+    def __init__(
+        self,
+        t_q_s: float,
+        t_f_s: float,
+        t_u_s: float,
+        tau1_s: _Vec3OrScalar,
+        tau2_s: _Vec3OrScalar,
+        k_per_s2: _Vec3OrScalar,
+        inertia_kg_m2: _Arr,
+        max_torque_nm: float,
+        target_euler312_deg: Optional[_Arr] = None,
+    ) -> None: ...
+    @property
+    def frames_per_control(self) -> int: ...
+    def step(
+        self,
+        t_s: float,
+        q_body_eci: _Arr,
+        omega_body_rad_s: _Arr,
+        r_eci_m: _Arr,
+        v_eci_m_s: _Arr,
+        h_body_nms: Optional[_Arr] = None,
+    ) -> Dict[str, Any]:
+        """Keys: ``torque_cmd_body_nm``, ``frame``, ``t_s``, ``control_frame``, ``q_err``,
+        ``delta_phi_rad``, ``delta_omega_rad_s``, ``eps_f_rad``, ``m_tilde_rad_s2``,
+        ``torque_required_body_nm``, ``torque_expected_body_nm``, ``status``."""
+        ...
+
+# Simulator.
+def run(
+    scenario_json: str,
+    source_name: str = "<dict>",
+    seed: Optional[int] = None,
+    out_dir: Optional[_Path] = None,
+) -> Tuple[str, Dict[str, npt.NDArray[Any]]]: ...
+def run_file(
+    path: _Path, seed: Optional[int] = None, out_dir: Optional[_Path] = None
+) -> Tuple[str, Dict[str, npt.NDArray[Any]]]: ...
+def default_scenario_json() -> str: ...
+def load_scenario_file(path: _Path) -> str: ...
+def validate_scenario_json(scenario_json: str, source_name: str = "<dict>") -> str: ...

@@ -1,0 +1,172 @@
+"""Plots of simulation runs (matplotlib, Agg backend; ``pip install 'gnc[plot]'``).
+
+The figures are drawn on a :class:`matplotlib.figure.Figure` with the Agg canvas, so
+importing this module never changes pyplot's global backend and works without a display.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any, Dict, Optional, Tuple, Union
+
+import numpy as np
+
+__all__ = ["attitude_error_series", "plot_attitude_error"]
+
+PathLike = Union[str, "os.PathLike[str]"]
+
+
+def attitude_error_series(
+    source: Union[Mapping, PathLike],
+) -> Tuple[np.ndarray, np.ndarray, np.ndarray, Dict[str, Any]]:
+    """The true attitude error of a run, from a :func:`gnc.run` result or an MCAP log.
+
+    Parameters
+    ----------
+    source : dict or str or os.PathLike
+        A :func:`gnc.run` result (``{"summary": ..., "series": ...}``), its ``series``
+        dict alone, or the path of a run's MCAP file (topic ``/truth/state``).
+
+    Returns
+    -------
+    tuple
+        ``(t_s, euler312_arcsec, angle_arcsec, info)``: time (n,), the error as 3-1-2
+        (roll, yaw, pitch) angles in arcsec (n, 3), the total error angle in arcsec (n,),
+        and ``info`` (``scenario`` name and ``metrics`` when known).
+
+    Raises
+    ------
+    ValueError
+        When the source lacks the attitude-error series.
+    """
+    info: Dict[str, Any] = {}
+    if isinstance(source, Mapping):
+        series = source.get("series", source)
+        summary = source.get("summary")
+        if isinstance(summary, Mapping):
+            info["scenario"] = summary.get("scenario")
+            info["metrics"] = summary.get("metrics")
+    elif isinstance(source, (str, os.PathLike)):
+        from . import read_mcap
+
+        topics = read_mcap(source)
+        series = topics.get("/truth/state")
+        if series is None:
+            raise ValueError(
+                f"{os.fspath(source)}: no `/truth/state` topic in the MCAP file "
+                f"(topics: {sorted(topics)})"
+            )
+        info["scenario"] = Path(os.fspath(source)).parent.name or None
+    else:
+        raise TypeError(
+            "source must be a gnc.run() result dict or an MCAP path, "
+            f"got {type(source).__name__}"
+        )
+    missing = [
+        k
+        for k in ("t_s", "att_err_euler312_arcsec", "att_err_angle_arcsec")
+        if k not in series
+    ]
+    if missing:
+        raise ValueError(f"source lacks the series {missing}")
+    t = np.asarray(series["t_s"], dtype=np.float64)
+    e = np.asarray(series["att_err_euler312_arcsec"], dtype=np.float64).reshape(-1, 3)
+    a = np.asarray(series["att_err_angle_arcsec"], dtype=np.float64)
+    if not (len(t) == len(e) == len(a)):
+        raise ValueError(
+            f"series lengths differ: t_s {len(t)}, att_err_euler312_arcsec {len(e)}, "
+            f"att_err_angle_arcsec {len(a)}"
+        )
+    return t, e, a, info
+
+
+def plot_attitude_error(
+    source: Union[Mapping, PathLike],
+    png_path: PathLike,
+    title: Optional[str] = None,
+    dpi: int = 120,
+) -> Path:
+    """Plot the true attitude error of a run and save it as a PNG.
+
+    Top: the error as 3-1-2 angles (roll φ1, yaw φ2, pitch φ3) in arcsec against time.
+    Bottom: the total error angle in arcsec on a log scale. When the source is a
+    :func:`gnc.run` result, the settling time and the RMS/max after it are marked.
+
+    Parameters
+    ----------
+    source : dict or str or os.PathLike
+        A :func:`gnc.run` result dict (or its ``series``), or a run's MCAP path.
+    png_path : str or os.PathLike
+        Output file (parent directories are created).
+    title : str, optional
+        Figure title; defaults to the scenario name.
+    dpi : int, optional
+        Resolution (default 120).
+
+    Returns
+    -------
+    pathlib.Path
+        ``png_path``.
+
+    Raises
+    ------
+    ImportError
+        matplotlib is missing (``pip install 'gnc[plot]'``).
+    ValueError
+        The source lacks the attitude-error series.
+    """
+    try:
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from matplotlib.figure import Figure
+    except ImportError as e:  # pragma: no cover - depends on the environment
+        raise ImportError("plotting needs matplotlib: pip install 'gnc[plot]'") from e
+
+    t, e, a, info = attitude_error_series(source)
+    metrics = info.get("metrics") or {}
+    settle = metrics.get("settle_after_s")
+
+    fig = Figure(figsize=(9.0, 6.5), constrained_layout=True)
+    FigureCanvasAgg(fig)
+    ax1, ax2 = fig.subplots(2, 1, sharex=True)
+
+    for k, (label, color) in enumerate(
+        (("roll φ1 (x)", "tab:blue"), ("yaw φ2 (y)", "tab:orange"), ("pitch φ3 (z)", "tab:green"))
+    ):
+        ax1.plot(t, e[:, k], lw=0.8, color=color, label=label)
+    ax1.set_ylabel("3-1-2 error angles (arcsec)")
+    ax1.grid(True, alpha=0.3)
+    ax1.legend(loc="upper right", fontsize="small")
+    # The transient (degrees) would flatten the steady state: zoom on the settled part.
+    if settle is not None and np.any(t >= settle):
+        tail = e[t >= settle]
+        finite = tail[np.isfinite(tail)]
+        if finite.size:
+            lim = 1.2 * float(np.max(np.abs(finite)))
+            if lim > 0:
+                ax1.set_ylim(-lim, lim)
+                ax1.set_title("after settling (transient clipped)", fontsize="small", loc="left")
+
+    positive = np.where(a > 0, a, np.nan)
+    ax2.semilogy(t, positive, lw=0.8, color="tab:red", label="total angle")
+    ax2.set_ylabel("total error angle (arcsec)")
+    ax2.set_xlabel("time (s)")
+    ax2.grid(True, which="both", alpha=0.3)
+
+    if settle is not None:
+        for ax in (ax1, ax2):
+            ax.axvline(settle, color="0.4", ls="--", lw=0.8)
+        rms = metrics.get("att_err_rms_arcsec")
+        mx = metrics.get("att_err_max_arcsec")
+        if rms is not None and mx is not None:
+            ax2.axhline(rms, color="0.2", ls=":", lw=0.8, label=f"RMS after {settle:g} s: {rms:.2f}″")
+            ax2.axhline(mx, color="0.5", ls=":", lw=0.8, label=f"max after {settle:g} s: {mx:.2f}″")
+    ax2.legend(loc="upper right", fontsize="small")
+
+    fig.suptitle(title if title is not None else f"True attitude error — {info.get('scenario') or 'run'}")
+    out = Path(os.fspath(png_path))
+    if out.parent and not out.parent.exists():
+        out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=dpi, format="png")
+    return out
