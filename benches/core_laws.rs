@@ -22,6 +22,7 @@ fn packet(t: f64) -> SensorPacket {
         r_eci_m: Vec3::new(6.978e6 * (w * t).cos(), 6.978e6 * (w * t).sin(), 0.0),
         v_eci_m_s: Vec3::new(-7.56e3 * (w * t).sin(), 7.56e3 * (w * t).cos(), 0.0),
         h_body_nms: Vec3::new(0.1, 0.2, 0.3),
+        gimbal_angles_rad: [0.0; 4],
     }
 }
 
@@ -46,6 +47,7 @@ fn bench_fsw(c: &mut Criterion) {
         t_f_s: 0.25,
         law: AttitudeLawParams::eo_default(inertia()),
         q_body_orb_target: Quat::identity(),
+        slew: None,
     };
     let mut fsw = Fsw::new(&params, IdealTorque::new(20.0).unwrap()).unwrap();
     let pk = packet(100.0);

@@ -50,6 +50,7 @@ fn fsw_and_attitude_functions_do_not_allocate() {
         t_f_s: 0.25,
         law: AttitudeLawParams::eo_default(j),
         q_body_orb_target: Quat::identity(),
+        slew: None,
     };
     let ((), n) = counted(|| {
         let mut fsw = Fsw::new(&params, IdealTorque::new(20.0).unwrap()).unwrap();
@@ -79,6 +80,7 @@ fn fsw_and_attitude_functions_do_not_allocate() {
                     0.0,
                 ),
                 h_body_nms: Vec3::new(0.1, 0.2, 0.3),
+                gimbal_angles_rad: [0.0; 4],
             };
             sum += std::hint::black_box(fsw.step(&packet)).command.x;
         }

@@ -146,7 +146,9 @@ def plot_attitude_error(
             lim = 1.2 * float(np.max(np.abs(finite)))
             if lim > 0:
                 ax1.set_ylim(-lim, lim)
-                ax1.set_title("after settling (transient clipped)", fontsize="small", loc="left")
+                ax1.set_title(
+                    f"y-range from t ≥ {settle:g} s (transient clipped)", fontsize="small", loc="left"
+                )
 
     positive = np.where(a > 0, a, np.nan)
     ax2.semilogy(t, positive, lw=0.8, color="tab:red", label="total angle")

@@ -435,7 +435,8 @@ pub fn attitude_error<'py>(
 /// Raises
 /// ------
 /// ValueError
-///     When the frame is undefined (``|r| < 1 m`` or ``r ∥ v``), or on a bad shape.
+///     When the frame is undefined (``|r| < 1 m``, ``|r| > 1e13 m`` or ``r ∥ v``), or on a
+///     bad shape.
 #[pyfunction]
 #[pyo3(signature = (r_eci_m, v_eci_m_s, a_eci_m_s2=None))]
 pub fn orbital_frame<'py>(
@@ -453,7 +454,7 @@ pub fn orbital_frame<'py>(
     let o = att::orbital_frame(&r, &v, &a).ok_or_else(|| {
         PyValueError::new_err(format!(
             "arguments `r_eci_m`, `v_eci_m_s`: the orbital frame is undefined \
-             (needs |r| ≥ 1 m and r not parallel to v); got r = {:?}, v = {:?}",
+             (needs finite r, v with 1 m ≤ |r| ≤ 1e13 m and r not parallel to v); got r = {:?}, v = {:?}",
             [r.x, r.y, r.z],
             [v.x, v.y, v.z]
         ))

@@ -269,10 +269,11 @@ impl PyAttitudeLaw {
                 Finite::Required,
             )?,
         };
-        let out = self
-            .inner
-            .step(&input)
-            .ok_or_else(|| PyValueError::new_err("the law refused non-finite inputs"))?;
+        let out = self.inner.step(&input).ok_or_else(|| {
+            PyValueError::new_err(
+                "the law refused its inputs: the result would not be finite (inputs too large)",
+            )
+        })?;
         Ok((
             vec3_out(py, &out.m_tilde_rad_s2),
             vec3_out(py, &out.torque_body_nm),
@@ -352,6 +353,7 @@ impl PyFsw {
             t_f_s,
             law,
             q_body_orb_target: quat_from_euler312(&target.map(f64::to_radians)),
+            slew: None,
         };
         let actuator = IdealTorque::new(max_torque_nm).map_err(param_err)?;
         Ok(Self {
@@ -411,6 +413,7 @@ impl PyFsw {
             r_eci_m: vec3(r_eci_m, "r_eci_m", Finite::Allowed)?,
             v_eci_m_s: vec3(v_eci_m_s, "v_eci_m_s", Finite::Allowed)?,
             h_body_nms: opt_vec3(h_body_nms, "h_body_nms", Finite::Allowed)?,
+            ..SensorPacket::default()
         };
         let out = self.inner.step(&packet);
         let tm = &out.telemetry;

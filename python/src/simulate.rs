@@ -55,8 +55,8 @@ fn run_detached(
                     out_dir,
                     seed,
                     stop: Some(stop_flag),
-                    progress: None,
                     record_series: true,
+                    ..RunOptions::default()
                 },
             )
         });

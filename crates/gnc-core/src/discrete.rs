@@ -61,7 +61,13 @@ impl Quantizer {
         if !x.is_finite() {
             return 0.0;
         }
-        self.step * libm::trunc(x / self.step + 0.5 * sign(x))
+        let n = x / self.step;
+        // Beyond 2^52 levels every representable x is already on the grid (and x/a may
+        // overflow): return x itself.
+        if !n.is_finite() || n.abs() >= 4.503_599_627_370_496e15 {
+            return x;
+        }
+        self.step * libm::trunc(n + 0.5 * sign(x))
     }
 }
 

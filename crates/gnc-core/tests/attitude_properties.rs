@@ -8,6 +8,14 @@
 //! Every reference value here is computed independently of `src/`: the Hamilton product,
 //! the elementary passive matrices, the axis-angle matrix and the orbital frame are written
 //! out by hand below.
+// Test code: helper functions (not only #[test] fns) may unwrap, index and panic;
+// clippy.toml's allow-*-in-tests covers only the #[test] functions themselves.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 use gnc_core::attitude::{
     attitude_error, dcm_from_quat, euler312_from_quat, mrp_from_quat, mrp_rate, mrp_shadow,
     mrp_switch, orbital_frame, quat_from_dcm, quat_from_euler312, quat_from_mrp, quat_propagate,
@@ -597,10 +605,6 @@ proptest! {
     /// For ANY finite r, v (full f64 range) the frame is either refused or fully finite:
     /// the documented contract ("None when the frame is undefined"; never NaN).
     #[test]
-    #[ignore = "BUG: orbital_frame uses naive |r|, |v| that overflow/underflow for finite \
-                extreme inputs (|r| > ~1.3e154 m or |v| < ~1e-154 m/s); e.g. r = (0, 6.2e198, 0), \
-                v = (2.5e-235, 0, 0) gives Some(frame) with ω_o.x = NaN and a non-orthonormal \
-                o1 = r/inf = 0 instead of None"]
     fn orbital_frame_is_none_or_finite_any_f64(
         r in prop::array::uniform3(prop::num::f64::NORMAL | prop::num::f64::ZERO | prop::num::f64::SUBNORMAL),
         v in prop::array::uniform3(prop::num::f64::NORMAL | prop::num::f64::ZERO | prop::num::f64::SUBNORMAL),
@@ -618,9 +622,6 @@ proptest! {
 
 /// The minimal case proptest found for the bug above, as a plain test.
 #[test]
-#[ignore = "BUG: orbital_frame(r = (0, 6.2e198, 0), v = (2.5e-235, 0, 0)) returns Some with \
-            ω_o.x = NaN: r.norm() overflows to inf and v.norm() underflows to 0, so the \
-            degeneracy test `h_norm <= 1e-9 r |v|` compares against NaN and passes"]
 fn orbital_frame_extreme_finite_input_is_not_nan() {
     let r = Vec3::new(0.0, 6.2e198, 0.0);
     let v = Vec3::new(2.5e-235, 0.0, 0.0);

@@ -8,6 +8,14 @@
 //!   `(1 + τ1 s)/(1 + τ2 s)`, `s = (2/T_u)(z − 1)/(z + 1)`;
 //! - double integrator with zero-order hold at `T`: `φ⁺ = φ + T ω + T²/2 u`, `ω⁺ = ω + T u`;
 //! - `Qntr(a, x) = a E[x/a + 0.5 Sign x]`, `Sat(b, x)` = clamp to `[−b, b]`.
+// Test code: helper functions (not only #[test] fns) may unwrap, index and panic;
+// clippy.toml's allow-*-in-tests covers only the #[test] functions themselves.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 use gnc_core::control::{AttitudeLaw, AttitudeLawInput, AttitudeLawParams, LawCoefficients};
 use gnc_core::discrete::{Quantizer, sat, sat3, sign};
 use gnc_core::filter::ErrorFilter;
@@ -467,9 +475,6 @@ fn qntr_hand_values_and_sign() {
 /// Qntr(a, x) for a finite x must be finite (the nearest multiple of a to a finite x is
 /// finite; for |x/a| ≥ 2^53 it is x itself to double precision).
 #[test]
-#[ignore = "BUG: Quantizer::apply overflows for finite |x| > a·f64::MAX: x/a = ±inf, so \
-            Qntr(1e-4, 1e305) returns +inf instead of ≈1e305 (harmless after Sat, but the \
-            quantiser alone emits a non-finite value for a finite input)"]
 fn qntr_finite_input_never_overflows() {
     let q = Quantizer::new(1e-4).unwrap();
     for x in [1e305, -9.6e304, f64::MAX] {

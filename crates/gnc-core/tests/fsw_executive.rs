@@ -7,6 +7,14 @@
 //! - an on-orbit closed loop integrated here (rigid body `J ω̇ + ω × G = M`, `G = Jω + H`,
 //!   `Ḣ = −M`, `Λ̇ = Λ ∘ ω/2`, point-mass gravity and its gravity-gradient torque) settles
 //!   from 5° to below 1 arcsec: the torque sign convention of the law is right.
+// Test code: helper functions (not only #[test] fns) may unwrap, index and panic;
+// clippy.toml's allow-*-in-tests covers only the #[test] functions themselves.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::indexing_slicing
+)]
 use gnc_core::attitude::{attitude_error, quat_from_dcm};
 use gnc_core::control::{AttitudeLaw, AttitudeLawInput, AttitudeLawParams};
 use gnc_core::discrete::sat3;
@@ -33,6 +41,7 @@ fn fsw_params(t_q: f64, t_u: f64, t_f: f64) -> FswParams {
         t_f_s: t_f,
         law,
         q_body_orb_target: Quat::identity(),
+        slew: None,
     }
 }
 
@@ -99,6 +108,7 @@ fn wobbling_packet(s: u64) -> SensorPacket {
         r_eci_m: r,
         v_eci_m_s: v,
         h_body_nms: Vec3::new(2.5, 0.4, 0.8),
+        gimbal_angles_rad: [0.0; 4],
     }
 }
 
@@ -429,7 +439,7 @@ fn packet() -> impl Strategy<Value = SensorPacket> {
             .prop_map(|(a, b, c, d)| Quat::new(a, b, c, d)),
     ];
     let orbit = prop_oneof![
-        (0.0..TAU, 0.0..3.14f64).prop_map(|(u, i)| circular_orbit(6e5, i, u)),
+        (0.0..TAU, 0.0..std::f64::consts::PI).prop_map(|(u, i)| circular_orbit(6e5, i, u)),
         (
             prop::array::uniform3(field(-1e7..1e7f64)),
             prop::array::uniform3(field(-1e4..1e4f64))
@@ -450,6 +460,7 @@ fn packet() -> impl Strategy<Value = SensorPacket> {
             r_eci_m: r,
             v_eci_m_s: v,
             h_body_nms: Vec3::from(h),
+            gimbal_angles_rad: [0.0; 4],
         })
 }
 
@@ -500,10 +511,6 @@ proptest! {
     /// Same with the unlimited ideal torque source (`IdealTorque::new(f64::INFINITY)`, which
     /// the API allows).
     #[test]
-    #[ignore = "BUG: with IdealTorque::new(f64::INFINITY) a finite but huge packet (e.g. \
-                ω = (10, 0, 0) rad/s, H = (0, 1e308, 0) N·m·s) makes AttitudeLaw::step \
-                overflow to ±inf in ω × (Jω + H); the law screens only its inputs, not its \
-                output, so the executive emits an infinite torque command, unflagged"]
     fn arbitrary_packets_unlimited_actuator(
         packets in prop::collection::vec(packet(), 1..12)
     ) {
@@ -513,8 +520,6 @@ proptest! {
 
 /// The shrunk case of the bug above, deterministic.
 #[test]
-#[ignore = "BUG: finite inputs that overflow in the law (ω × (Jω + H) with H = 1e308) give an \
-            infinite, unflagged command from Fsw<IdealTorque::new(f64::INFINITY)>"]
 fn overflowing_law_output_is_not_emitted() {
     let mut fsw = Fsw::new(
         &fsw_params(T_Q, 0.25, 0.0),
@@ -625,6 +630,7 @@ fn closed_loop(t_end: f64, sign: f64) -> Vec<(f64, f64, f64)> {
             r_eci_m: x.r,
             v_eci_m_s: x.v,
             h_body_nms: x.h,
+            gimbal_angles_rad: [0.0; 4],
         };
         let out = fsw.step(&pk);
         assert!(

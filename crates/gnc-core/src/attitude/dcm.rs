@@ -22,7 +22,7 @@ pub fn dcm_from_quat(q: &Quat) -> Mat3 {
 /// diagonal term; result has `λ0 ≥ 0`). `c` is assumed orthonormal.
 pub fn quat_from_dcm(c: &Mat3) -> Quat {
     // For C = C(Λ): C = I − 2λ0[λ×] + 2[λ×]², so
-    // trace = 4λ0² − 1, C_ij − C_ji = −4 λ0 ε_ijk λk, C_ij + C_ji = 4 λi λj (i ≠ j).
+    // trace = 4λ0² − 1, C_ij − C_ji = 4 λ0 ε_ijk λk, C_ij + C_ji = 4 λi λj (i ≠ j).
     let (m11, m12, m13) = (c.m11, c.m12, c.m13);
     let (m21, m22, m23) = (c.m21, c.m22, c.m23);
     let (m31, m32, m33) = (c.m31, c.m32, c.m33);

@@ -32,6 +32,10 @@ pub fn orbital_frame(r_eci_m: &Vec3, v_eci_m_s: &Vec3, a_eci_m_s2: &Vec3) -> Opt
     if r < 1.0 || h_norm <= 1e-9 * r * v_eci_m_s.norm() || h_norm == 0.0 {
         return None;
     }
+    // Physical range only (norms of huge/tiny finite inputs overflow or underflow).
+    if !(r.is_finite() && h_norm.is_finite() && r <= 1e13) {
+        return None;
+    }
     let o1 = r_eci_m / r;
     let o3 = h / h_norm;
     let o2 = o3.cross(&o1);
@@ -40,11 +44,15 @@ pub fn orbital_frame(r_eci_m: &Vec3, v_eci_m_s: &Vec3, a_eci_m_s2: &Vec3) -> Opt
     let q_orb_eci = super::quat_from_dcm(&c_orb_eci);
     let a3 = a_eci_m_s2.dot(&o3);
     let r_dot = r_eci_m.dot(v_eci_m_s) / r;
-    Some(OrbitalFrame {
+    let frame = OrbitalFrame {
         q_orb_eci,
         omega_orb_rad_s: Vec3::new(r * a3 / h_norm, 0.0, h_norm / (r * r)),
         omega_dot_orb_rad_s2: Vec3::new(0.0, 0.0, -2.0 * h_norm * r_dot / (r * r * r)),
-    })
+    };
+    let ok = finite::quat(&frame.q_orb_eci)
+        && finite::vec3(&frame.omega_orb_rad_s)
+        && finite::vec3(&frame.omega_dot_orb_rad_s2);
+    ok.then_some(frame)
 }
 
 #[cfg(test)]

@@ -6,6 +6,7 @@
 //! - [`envelope`]: the momentum envelope under `f_ρ = 0` and inverse kinematics
 //! - [`command`]: the digital gimbal-rate command `u = Sat(β̇^m, Qntr(β̇_0, v))`
 //! - [`degraded`]: the three-CMG law used when one gyrodyne has failed
+pub mod actuator;
 pub mod command;
 pub mod degraded;
 pub mod distribution;
@@ -13,6 +14,7 @@ pub mod envelope;
 pub mod explicit_law;
 pub mod geometry;
 
+pub use actuator::{CmgActuator, CmgActuatorParams, CmgTelemetry};
 pub use command::GimbalRateCommand;
 pub use distribution::{Distribution, PairState};
 pub use envelope::{gimbal_angles_on_surface, in_envelope, max_hx_on_envelope};

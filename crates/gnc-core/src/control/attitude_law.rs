@@ -191,6 +191,7 @@ impl AttitudeLaw {
         let p = self.diag(|c| c.p);
         let b = self.diag(|c| c.b);
         let c = self.diag(|c| c.c);
+        let g_prev = self.g;
         let m_tilde = self.k.component_mul(&(self.g + p.component_mul(&eps)));
         self.g = b.component_mul(&self.g) + c.component_mul(&eps);
 
@@ -200,6 +201,11 @@ impl AttitudeLaw {
         let accel =
             input.c_e * input.omega_dot_target_rad_s2 + omega_p_body.cross(&omega) + m_tilde;
         let torque = omega.cross(&g_total) + self.inertia * accel;
+        if !(finite::vec3(&torque) && finite::vec3(&m_tilde)) {
+            // Overflow from absurd (finite) inputs: refuse, keep the previous state.
+            self.g = g_prev;
+            return None;
+        }
         Some(AttitudeLawOutput {
             m_tilde_rad_s2: m_tilde,
             torque_body_nm: torque,

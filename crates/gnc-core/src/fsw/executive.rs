@@ -4,7 +4,7 @@ use crate::attitude::{attitude_error, quat_normalize};
 use crate::control::{AttitudeLaw, AttitudeLawInput, AttitudeLawParams};
 use crate::error::positive;
 use crate::filter::ErrorFilter;
-use crate::guidance::OrbitalHold;
+use crate::guidance::{AttitudeGuidance, SlewParams};
 use crate::{ParamError, Quat, Vec3, finite};
 
 /// Configuration of the flight application.
@@ -16,8 +16,10 @@ pub struct FswParams {
     pub t_f_s: f64,
     /// The attitude law (its `t_u_s` is the control period, a multiple of `T_q`).
     pub law: AttitudeLawParams,
-    /// Guidance: orbital-frame hold with offset `Λ^o` (B in O).
+    /// Guidance: orbital-frame hold with offset `Λ^o` (B in O)…
     pub q_body_orb_target: Quat,
+    /// …then, optionally, an eigenaxis slew to another offset.
+    pub slew: Option<SlewParams>,
 }
 
 /// Telemetry of one minor frame.
@@ -63,7 +65,7 @@ pub struct Fsw<A: TorqueActuator> {
     frame: u64,
     filter: ErrorFilter,
     law: AttitudeLaw,
-    guidance: OrbitalHold,
+    guidance: AttitudeGuidance,
     actuator: A,
     held: ActuatorCommand<A::Command>,
     last_m_tilde: Vec3,
@@ -98,7 +100,7 @@ impl<A: TorqueActuator> Fsw<A> {
             frame: 0,
             filter: ErrorFilter::new(params.t_q_s, params.t_f_s)?,
             law: AttitudeLaw::new(&params.law)?,
-            guidance: OrbitalHold::new(&params.q_body_orb_target)?,
+            guidance: AttitudeGuidance::new(&params.q_body_orb_target, params.slew.as_ref())?,
             actuator,
             held: ActuatorCommand {
                 command: safe,
@@ -119,6 +121,11 @@ impl<A: TorqueActuator> Fsw<A> {
     /// The actuator (e.g. to inspect its state).
     pub fn actuator(&self) -> &A {
         &self.actuator
+    }
+
+    /// The guidance programme.
+    pub fn guidance(&self) -> &AttitudeGuidance {
+        &self.guidance
     }
 
     /// Mutable access to the actuator (e.g. to report a failure).
@@ -150,7 +157,7 @@ impl<A: TorqueActuator> Fsw<A> {
             let n = packet.q_body_eci.norm();
             (0.99..=1.01).contains(&n) && finite::vec3(&packet.omega_body_rad_s)
         });
-        let target = self.guidance.target(&packet.r_eci_m, &packet.v_eci_m_s);
+        let target = self.guidance.target(packet.t_s, &packet.r_eci_m, &packet.v_eci_m_s);
         if q_meas.is_none() {
             status.set(FswStatus::ATTITUDE_INVALID);
         }

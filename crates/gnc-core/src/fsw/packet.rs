@@ -17,6 +17,8 @@ pub struct SensorPacket {
     pub v_eci_m_s: Vec3,
     /// Actuator angular momentum `H` (N·m·s, body axes), e.g. from measured gimbal angles.
     pub h_body_nms: Vec3,
+    /// Measured CMG gimbal angles `β_s` (rad; zeros without CMGs).
+    pub gimbal_angles_rad: [f64; 4],
 }
 
 impl Default for SensorPacket {
@@ -28,6 +30,7 @@ impl Default for SensorPacket {
             r_eci_m: Vec3::zeros(),
             v_eci_m_s: Vec3::zeros(),
             h_body_nms: Vec3::zeros(),
+            gimbal_angles_rad: [0.0; 4],
         }
     }
 }

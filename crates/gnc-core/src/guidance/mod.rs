@@ -1,7 +1,11 @@
 //! Attitude guidance: the programme `Λ^p(t), ω^p(t), ω̇^p(t)` of SPEC §1.
+pub mod attitude_guidance;
 pub mod orbital_hold;
+pub mod slew;
 
+pub use attitude_guidance::AttitudeGuidance;
 pub use orbital_hold::OrbitalHold;
+pub use slew::{EigenaxisSlew, SlewParams};
 
 use crate::{Quat, Vec3};
 

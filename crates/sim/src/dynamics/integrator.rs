@@ -31,7 +31,9 @@ mod tests {
             inertia_kg_m2: j,
             inertia_inv: j.try_inverse().unwrap(),
             mu_m3_s2: 3.986004418e14,
+            gravity: crate::env::Gravity::PointMass,
             gravity_gradient: gg,
+            cmg: None,
         }
     }
 
@@ -42,6 +44,8 @@ mod tests {
             q_body_eci: Quat::new(0.9, 0.2, -0.3, 0.1).normalize(),
             omega_body_rad_s: Vec3::new(0.05, -0.2, 0.1),
             h_body_nms: Vec3::new(3.0, -1.0, 2.0),
+            beta_rad: [0.3, 2.0, -0.5, 1.1],
+            beta_rate_rad_s: [0.0; 4],
         }
     }
 
@@ -51,7 +55,7 @@ mod tests {
         // rotational energy ½ ωᵀJω is too (Ḣ = 0 and ω·(ω × G) = 0).
         let b = body(false);
         let mut x = tumbling();
-        let k0 = x.angular_momentum_eci(&b.inertia_kg_m2);
+        let k0 = b.angular_momentum_eci(&x);
         let e = |s: &RigidState| {
             0.5 * s
                 .omega_body_rad_s
@@ -61,7 +65,7 @@ mod tests {
         for _ in 0..8000 {
             x = rk4_step(&b, &x, &Loads::default(), 0.125);
         }
-        let dk = (x.angular_momentum_eci(&b.inertia_kg_m2) - k0).norm() / k0.norm();
+        let dk = (b.angular_momentum_eci(&x) - k0).norm() / k0.norm();
         let de = (e(&x) - e0).abs() / e0;
         assert!(dk < 1e-9, "momentum drift {dk:e}");
         assert!(de < 1e-9, "energy drift {de:e}");
@@ -71,7 +75,7 @@ mod tests {
     fn internal_torque_exchanges_momentum_without_changing_the_total() {
         let b = body(false);
         let mut x = tumbling();
-        let k0 = x.angular_momentum_eci(&b.inertia_kg_m2);
+        let k0 = b.angular_momentum_eci(&x);
         let loads = Loads {
             torque_actuator_body_nm: Vec3::new(2.0, -1.0, 0.5),
             force_body_n: Vec3::zeros(),
@@ -79,8 +83,32 @@ mod tests {
         for _ in 0..800 {
             x = rk4_step(&b, &x, &loads, 0.125);
         }
-        let dk = (x.angular_momentum_eci(&b.inertia_kg_m2) - k0).norm() / k0.norm();
+        let dk = (b.angular_momentum_eci(&x) - k0).norm() / k0.norm();
         assert!(dk < 1e-9, "momentum drift {dk:e}");
+    }
+
+    #[test]
+    fn cmg_gimballing_exchanges_momentum_without_changing_the_total() {
+        // Conservation law: the cluster's torque is internal, so C^t(Jω + H_s + H_c) is
+        // constant while the gimbals swing (with and without servo lag, with a failure).
+        use crate::hardware::cmg_cluster::{CmgFailureKind, CmgHardware};
+        for (lag, failure) in [(0.0, None), (0.2, None), (0.0, Some((1, CmgFailureKind::RotorOff))), (0.1, Some((3, CmgFailureKind::Stuck)))] {
+            let mut b = body(false);
+            b.cmg = Some(CmgHardware {
+                cluster: gnc_core::cmg::Cluster2Spe::new(25.0, &Mat3::identity()).unwrap(),
+                rate_limit_rad_s: 1.0,
+                servo_lag_s: lag,
+                failure,
+            });
+            let mut x = tumbling();
+            let k0 = b.angular_momentum_eci(&x);
+            let loads = Loads { gimbal_rate_cmd_rad_s: [0.3, -0.2, 0.5, -0.4], ..Default::default() };
+            for _ in 0..800 {
+                x = rk4_step(&b, &x, &loads, 0.125);
+            }
+            let dk = (b.angular_momentum_eci(&x) - k0).norm() / k0.norm();
+            assert!(dk < 1e-9, "lag {lag} {failure:?}: momentum drift {dk:e}");
+        }
     }
 
     #[test]

@@ -7,9 +7,19 @@
 //! J ω̇ + ω × G = M^g + M        G = J ω + H   (RV prints J ω̇ + H: misprint)
 //! Ḣ = −M^g                     (local derivative in body axes: the actuator reaction)
 //! ```
-//! Total angular momentum `C^t(Λ) G` is conserved when `M = 0`.
+//! `H` is the sum of an ideal momentum store `H_s` (`Ḣ_s = −M_s`) and the CMG rotors
+//! `H_c = h_g R h(β)` with `β` integrated from the gimbal rates; the CMG torque
+//! `M_c = −h_g R A_h(β) β̇` is evaluated inside every integrator stage, so the momentum
+//! exchange is exact. Total angular momentum `C^t(Λ) G` is conserved when `M = 0`.
+use crate::env::{Gravity, gravity_acceleration};
+use crate::hardware::cmg_cluster::CmgHardware;
 use gnc_core::attitude::{dcm_from_quat, quat_rate};
+use gnc_core::cmg::Gimbals;
 use gnc_core::{Mat3, Quat, Vec3};
+
+fn add4(a: &Gimbals, b: &Gimbals, h: f64) -> Gimbals {
+    [a[0] + b[0] * h, a[1] + b[1] * h, a[2] + b[2] * h, a[3] + b[3] * h]
+}
 
 /// The integrated state.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -22,8 +32,12 @@ pub struct RigidState {
     pub q_body_eci: Quat,
     /// Body rate `ω` (rad/s, body axes).
     pub omega_body_rad_s: Vec3,
-    /// Actuator momentum `H` (N·m·s, body axes).
+    /// Ideal momentum store `H_s` (N·m·s, body axes).
     pub h_body_nms: Vec3,
+    /// CMG gimbal angles `β` (rad).
+    pub beta_rad: Gimbals,
+    /// CMG gimbal-rate servo state (rad/s; used when the servo has a lag).
+    pub beta_rate_rad_s: Gimbals,
 }
 
 impl RigidState {
@@ -35,13 +49,9 @@ impl RigidState {
             q_body_eci: self.q_body_eci + d.q_body_eci * h,
             omega_body_rad_s: self.omega_body_rad_s + d.omega_body_rad_s * h,
             h_body_nms: self.h_body_nms + d.h_body_nms * h,
+            beta_rad: add4(&self.beta_rad, &d.beta_rad, h),
+            beta_rate_rad_s: add4(&self.beta_rate_rad_s, &d.beta_rate_rad_s, h),
         }
-    }
-
-    /// Total angular momentum about the centre of mass in inertial axes, `C^t (Jω + H)`.
-    pub fn angular_momentum_eci(&self, inertia: &Mat3) -> Vec3 {
-        let c = dcm_from_quat(&self.q_body_eci);
-        c.transpose() * (inertia * self.omega_body_rad_s + self.h_body_nms)
     }
 }
 
@@ -52,6 +62,8 @@ pub struct Loads {
     pub torque_actuator_body_nm: Vec3,
     /// External force (N, body axes).
     pub force_body_n: Vec3,
+    /// Held CMG gimbal-rate command `u` (rad/s).
+    pub gimbal_rate_cmd_rad_s: Gimbals,
 }
 
 /// Mass properties and the gravity/torque environment of the rigid body.
@@ -65,35 +77,55 @@ pub struct RigidBody {
     pub inertia_inv: Mat3,
     /// Gravitational parameter μ (m³/s²).
     pub mu_m3_s2: f64,
+    /// Gravity model of the orbit.
+    pub gravity: Gravity,
     /// Include the gravity-gradient torque.
     pub gravity_gradient: bool,
+    /// The CMG cluster, if fitted.
+    pub cmg: Option<CmgHardware>,
 }
 
 impl RigidBody {
+    /// Total actuator momentum `H = H_s + H_c(β)` (N·m·s, body axes).
+    pub fn momentum_body_nms(&self, x: &RigidState) -> Vec3 {
+        x.h_body_nms + self.cmg.map_or(Vec3::zeros(), |c| c.momentum_body_nms(&x.beta_rad))
+    }
+
+    /// Total angular momentum about the centre of mass in inertial axes, `C^t (Jω + H)`.
+    pub fn angular_momentum_eci(&self, x: &RigidState) -> Vec3 {
+        let c = dcm_from_quat(&x.q_body_eci);
+        c.transpose() * (self.inertia_kg_m2 * x.omega_body_rad_s + self.momentum_body_nms(x))
+    }
+
     /// Time derivative of the state under `loads`.
     pub fn derivative(&self, x: &RigidState, loads: &Loads) -> RigidState {
-        let r = x.r_eci_m.norm();
-        let g = -x.r_eci_m * (self.mu_m3_s2 / (r * r * r));
         let c = dcm_from_quat(&x.q_body_eci);
+        let g = gravity_acceleration(&self.gravity, self.mu_m3_s2, &x.r_eci_m);
         let accel = g + c.transpose() * loads.force_body_n / self.mass_kg;
         let omega = x.omega_body_rad_s;
-        let big_g = self.inertia_kg_m2 * omega + x.h_body_nms;
+        let (m_cmg, beta_dot, rate_dot) = match &self.cmg {
+            Some(cmg) => {
+                let u = &loads.gimbal_rate_cmd_rad_s;
+                let rates = cmg.rates(&x.beta_rate_rad_s, u);
+                (cmg.torque_body_nm(&x.beta_rad, &rates), rates, cmg.rate_state_derivative(&x.beta_rate_rad_s, u))
+            }
+            None => (Vec3::zeros(), [0.0; 4], [0.0; 4]),
+        };
+        let big_g = self.inertia_kg_m2 * omega + self.momentum_body_nms(x);
         let mut m_ext = Vec3::zeros();
         if self.gravity_gradient {
-            m_ext += crate::env::gravity_gradient_torque(
-                self.mu_m3_s2,
-                &(c * x.r_eci_m),
-                &self.inertia_kg_m2,
-            );
+            m_ext += crate::env::gravity_gradient_torque(self.mu_m3_s2, &(c * x.r_eci_m), &self.inertia_kg_m2);
         }
         let omega_dot =
-            self.inertia_inv * (loads.torque_actuator_body_nm + m_ext - omega.cross(&big_g));
+            self.inertia_inv * (loads.torque_actuator_body_nm + m_cmg + m_ext - omega.cross(&big_g));
         RigidState {
             r_eci_m: x.v_eci_m_s,
             v_eci_m_s: accel,
             q_body_eci: quat_rate(&x.q_body_eci, &omega),
             omega_body_rad_s: omega_dot,
             h_body_nms: -loads.torque_actuator_body_nm,
+            beta_rad: beta_dot,
+            beta_rate_rad_s: rate_dot,
         }
     }
 }
