@@ -2,12 +2,12 @@
 //! torque `M^g_k` becomes `m^g = −Rᵗ M^g_k / h_g`, the explicit law (or the three-CMG law
 //! after a failure) gives `v_k` at the measured `β_k`, and the command is
 //! `u_k = Sat(β̇^m, Qntr(β̇_0, v_k))`, held over `T_u`.
+use super::Gimbals;
 use super::command::GimbalRateCommand;
 use super::degraded::DegradedLaw;
 use super::distribution::Distribution;
 use super::explicit_law::{CmgHealth, ExplicitLaw};
 use super::geometry::Cluster2Spe;
-use super::Gimbals;
 use crate::fsw::{ActuatorCommand, SensorPacket, TorqueActuator};
 use crate::{Mat3, ParamError, Vec3};
 
@@ -81,7 +81,11 @@ impl CmgActuator {
     /// Validates every parameter.
     pub fn new(p: &CmgActuatorParams) -> Result<Self, ParamError> {
         let cluster = Cluster2Spe::new(p.h_g_nms, &p.r_body_cluster)?;
-        let law = ExplicitLaw::new(Distribution::new(p.rho, p.k_f_per_s)?, p.delta_sing, p.lambda0)?;
+        let law = ExplicitLaw::new(
+            Distribution::new(p.rho, p.k_f_per_s)?,
+            p.delta_sing,
+            p.lambda0,
+        )?;
         Ok(Self {
             cluster,
             law,
@@ -130,7 +134,11 @@ impl CmgActuator {
 impl TorqueActuator for CmgActuator {
     type Command = Gimbals;
 
-    fn command(&mut self, torque_body_nm: &Vec3, packet: &SensorPacket) -> ActuatorCommand<Gimbals> {
+    fn command(
+        &mut self,
+        torque_body_nm: &Vec3,
+        packet: &SensorPacket,
+    ) -> ActuatorCommand<Gimbals> {
         let beta = packet.gimbal_angles_rad;
         let m_g = self.cluster.normalised_rate_for_torque(torque_body_nm);
         let nominal = self.law.solve(&beta, &m_g);

@@ -157,7 +157,9 @@ impl<A: TorqueActuator> Fsw<A> {
             let n = packet.q_body_eci.norm();
             (0.99..=1.01).contains(&n) && finite::vec3(&packet.omega_body_rad_s)
         });
-        let target = self.guidance.target(packet.t_s, &packet.r_eci_m, &packet.v_eci_m_s);
+        let target = self
+            .guidance
+            .target(packet.t_s, &packet.r_eci_m, &packet.v_eci_m_s);
         if q_meas.is_none() {
             status.set(FswStatus::ATTITUDE_INVALID);
         }

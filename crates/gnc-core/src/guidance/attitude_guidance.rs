@@ -21,8 +21,11 @@ pub struct AttitudeGuidance {
 impl AttitudeGuidance {
     /// Hold `q_body_orb` (B in O), then perform `slew` if given.
     pub fn new(q_body_orb: &Quat, slew: Option<&SlewParams>) -> Result<Self, ParamError> {
-        let q_start = quat_normalize(q_body_orb)
-            .ok_or(ParamError::new("q_body_orb_target", f64::NAN, "finite non-zero quaternion"))?;
+        let q_start = quat_normalize(q_body_orb).ok_or(ParamError::new(
+            "q_body_orb_target",
+            f64::NAN,
+            "finite non-zero quaternion",
+        ))?;
         let slew = match slew {
             Some(p) => Some(EigenaxisSlew::new(&q_start, p)?),
             None => None,

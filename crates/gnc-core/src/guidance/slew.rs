@@ -50,9 +50,16 @@ pub struct RelativeMotion {
 impl EigenaxisSlew {
     /// Slew from `q_start` (B in O) as given by `p`.
     pub fn new(q_start: &Quat, p: &SlewParams) -> Result<Self, ParamError> {
-        let q0 = quat_normalize(q_start).ok_or(ParamError::new("q_body_orb_start", f64::NAN, "finite non-zero quaternion"))?;
-        let q1 = quat_normalize(&p.q_body_orb_end)
-            .ok_or(ParamError::new("slew.q_body_orb_end", f64::NAN, "finite non-zero quaternion"))?;
+        let q0 = quat_normalize(q_start).ok_or(ParamError::new(
+            "q_body_orb_start",
+            f64::NAN,
+            "finite non-zero quaternion",
+        ))?;
+        let q1 = quat_normalize(&p.q_body_orb_end).ok_or(ParamError::new(
+            "slew.q_body_orb_end",
+            f64::NAN,
+            "finite non-zero quaternion",
+        ))?;
         if !p.t_start_s.is_finite() {
             return Err(ParamError::new("slew.t_start_s", p.t_start_s, "finite"));
         }
@@ -64,7 +71,14 @@ impl EigenaxisSlew {
         let s = d.imag().norm();
         let angle = 2.0 * libm::atan2(s, d.w);
         let axis = if s > 1e-15 { d.imag() / s } else { Vec3::x() };
-        Ok(Self { q0, q1, axis, angle_rad: angle, t0: p.t_start_s, t_s })
+        Ok(Self {
+            q0,
+            q1,
+            axis,
+            angle_rad: angle,
+            t0: p.t_start_s,
+            t_s,
+        })
     }
 
     /// Slew angle `Θ` (rad).
@@ -114,8 +128,15 @@ mod tests {
     #[test]
     fn profile_ends_at_the_target_with_rates_matching_finite_differences() {
         let q1 = Quat::new(0.9, 0.3, 0.2, -0.1).normalize();
-        let s = EigenaxisSlew::new(&Quat::identity(), &SlewParams { t_start_s: 10.0, duration_s: 100.0, q_body_orb_end: q1 })
-            .unwrap();
+        let s = EigenaxisSlew::new(
+            &Quat::identity(),
+            &SlewParams {
+                t_start_s: 10.0,
+                duration_s: 100.0,
+                q_body_orb_end: q1,
+            },
+        )
+        .unwrap();
         assert_relative_eq!(s.at(200.0).q_rel, q1, epsilon = 1e-15);
         assert_relative_eq!(s.at(110.0 - 1e-9).q_rel, q1, epsilon = 1e-9);
         // ω_rel from the quaternion's finite difference: 2 q̃ q̇.
@@ -127,6 +148,10 @@ mod tests {
         let wd = (s.at(t + h).omega_rel_rad_s - s.at(t - h).omega_rel_rad_s) / (2.0 * h);
         assert_relative_eq!(wd, s.at(t).omega_dot_rel_rad_s2, epsilon = 1e-9);
         // Peak rate 2Θ/T at mid-slew.
-        assert_relative_eq!(s.at(60.0).omega_rel_rad_s.norm(), 2.0 * s.angle_rad() / 100.0, epsilon = 1e-12);
+        assert_relative_eq!(
+            s.at(60.0).omega_rel_rad_s.norm(),
+            2.0 * s.angle_rad() / 100.0,
+            epsilon = 1e-12
+        );
     }
 }

@@ -92,7 +92,12 @@ mod tests {
         // Conservation law: the cluster's torque is internal, so C^t(Jω + H_s + H_c) is
         // constant while the gimbals swing (with and without servo lag, with a failure).
         use crate::hardware::cmg_cluster::{CmgFailureKind, CmgHardware};
-        for (lag, failure) in [(0.0, None), (0.2, None), (0.0, Some((1, CmgFailureKind::RotorOff))), (0.1, Some((3, CmgFailureKind::Stuck)))] {
+        for (lag, failure) in [
+            (0.0, None),
+            (0.2, None),
+            (0.0, Some((1, CmgFailureKind::RotorOff))),
+            (0.1, Some((3, CmgFailureKind::Stuck))),
+        ] {
             let mut b = body(false);
             b.cmg = Some(CmgHardware {
                 cluster: gnc_core::cmg::Cluster2Spe::new(25.0, &Mat3::identity()).unwrap(),
@@ -102,7 +107,10 @@ mod tests {
             });
             let mut x = tumbling();
             let k0 = b.angular_momentum_eci(&x);
-            let loads = Loads { gimbal_rate_cmd_rad_s: [0.3, -0.2, 0.5, -0.4], ..Default::default() };
+            let loads = Loads {
+                gimbal_rate_cmd_rad_s: [0.3, -0.2, 0.5, -0.4],
+                ..Default::default()
+            };
             for _ in 0..800 {
                 x = rk4_step(&b, &x, &loads, 0.125);
             }

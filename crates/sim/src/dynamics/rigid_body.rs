@@ -18,7 +18,12 @@ use gnc_core::cmg::Gimbals;
 use gnc_core::{Mat3, Quat, Vec3};
 
 fn add4(a: &Gimbals, b: &Gimbals, h: f64) -> Gimbals {
-    [a[0] + b[0] * h, a[1] + b[1] * h, a[2] + b[2] * h, a[3] + b[3] * h]
+    [
+        a[0] + b[0] * h,
+        a[1] + b[1] * h,
+        a[2] + b[2] * h,
+        a[3] + b[3] * h,
+    ]
 }
 
 /// The integrated state.
@@ -88,7 +93,10 @@ pub struct RigidBody {
 impl RigidBody {
     /// Total actuator momentum `H = H_s + H_c(β)` (N·m·s, body axes).
     pub fn momentum_body_nms(&self, x: &RigidState) -> Vec3 {
-        x.h_body_nms + self.cmg.map_or(Vec3::zeros(), |c| c.momentum_body_nms(&x.beta_rad))
+        x.h_body_nms
+            + self
+                .cmg
+                .map_or(Vec3::zeros(), |c| c.momentum_body_nms(&x.beta_rad))
     }
 
     /// Total angular momentum about the centre of mass in inertial axes, `C^t (Jω + H)`.
@@ -107,17 +115,25 @@ impl RigidBody {
             Some(cmg) => {
                 let u = &loads.gimbal_rate_cmd_rad_s;
                 let rates = cmg.rates(&x.beta_rate_rad_s, u);
-                (cmg.torque_body_nm(&x.beta_rad, &rates), rates, cmg.rate_state_derivative(&x.beta_rate_rad_s, u))
+                (
+                    cmg.torque_body_nm(&x.beta_rad, &rates),
+                    rates,
+                    cmg.rate_state_derivative(&x.beta_rate_rad_s, u),
+                )
             }
             None => (Vec3::zeros(), [0.0; 4], [0.0; 4]),
         };
         let big_g = self.inertia_kg_m2 * omega + self.momentum_body_nms(x);
         let mut m_ext = Vec3::zeros();
         if self.gravity_gradient {
-            m_ext += crate::env::gravity_gradient_torque(self.mu_m3_s2, &(c * x.r_eci_m), &self.inertia_kg_m2);
+            m_ext += crate::env::gravity_gradient_torque(
+                self.mu_m3_s2,
+                &(c * x.r_eci_m),
+                &self.inertia_kg_m2,
+            );
         }
-        let omega_dot =
-            self.inertia_inv * (loads.torque_actuator_body_nm + m_cmg + m_ext - omega.cross(&big_g));
+        let omega_dot = self.inertia_inv
+            * (loads.torque_actuator_body_nm + m_cmg + m_ext - omega.cross(&big_g));
         RigidState {
             r_eci_m: x.v_eci_m_s,
             v_eci_m_s: accel,

@@ -23,6 +23,8 @@ pub struct SensorNoise {
     pub position_m: f64,
     /// Velocity noise (m/s).
     pub velocity_m_s: f64,
+    /// Gimbal-angle noise (rad).
+    pub gimbal_rad: f64,
 }
 
 /// The sensor with its own seeded generator (PCG-64 MCG: reproducible on every platform).
@@ -49,16 +51,25 @@ impl AttitudeSensor {
         Vec3::new(n(), n(), n()) * sigma
     }
 
-    /// The packet at time `t_s` for the true state `x`.
-    pub fn measure(&mut self, t_s: f64, x: &RigidState) -> SensorPacket {
+    /// The packet at time `t_s` for the true state `x` and true actuator momentum
+    /// `h_body_nms` (rotor momentum telemetry).
+    pub fn measure(&mut self, t_s: f64, x: &RigidState, h_body_nms: &Vec3) -> SensorPacket {
         let dq = quat_exp_rotation(&self.gauss3(self.noise.attitude_rad));
+        let mut beta = x.beta_rad;
+        if self.noise.gimbal_rad > 0.0 {
+            for b in beta.iter_mut() {
+                let n: f64 = StandardNormal.sample(&mut self.rng);
+                *b += n * self.noise.gimbal_rad;
+            }
+        }
         SensorPacket {
             t_s,
             q_body_eci: x.q_body_eci * dq,
             omega_body_rad_s: x.omega_body_rad_s + self.gauss3(self.noise.rate_rad_s),
             r_eci_m: x.r_eci_m + self.gauss3(self.noise.position_m),
             v_eci_m_s: x.v_eci_m_s + self.gauss3(self.noise.velocity_m_s),
-            h_body_nms: x.h_body_nms,
+            h_body_nms: *h_body_nms,
+            gimbal_angles_rad: beta,
         }
     }
 }
@@ -83,12 +94,14 @@ mod tests {
             q_body_eci: Quat::identity(),
             omega_body_rad_s: Vec3::zeros(),
             h_body_nms: Vec3::zeros(),
+            beta_rad: [0.0; 4],
+            beta_rate_rad_s: [0.0; 4],
         };
         let mut s = AttitudeSensor::new(noise, 7);
         let n = 20_000;
         let mut sum2 = Vec3::zeros();
         for _ in 0..n {
-            let p = s.measure(0.0, &x);
+            let p = s.measure(0.0, &x, &Vec3::zeros());
             let v = p.q_body_eci.imag() * 2.0;
             sum2 += v.component_mul(&v);
         }
@@ -99,6 +112,9 @@ mod tests {
         }
         let mut a = AttitudeSensor::new(noise, 7);
         let mut b = AttitudeSensor::new(noise, 7);
-        assert_eq!(a.measure(0.0, &x), b.measure(0.0, &x));
+        assert_eq!(
+            a.measure(0.0, &x, &Vec3::zeros()),
+            b.measure(0.0, &x, &Vec3::zeros())
+        );
     }
 }

@@ -5,7 +5,10 @@
 //! Gimbal rate actually achieved: without lag `β̇ = Sat(β̇_hw, u)`; with lag `T_s > 0`,
 //! `β̈ = (Sat(β̇_hw, u) − β̇)/T_s`. A stuck gimbal has `β̇ = 0`; a rotor that is off has
 //! zero momentum (it contributes neither to `H` nor to the torque).
-use gnc_core::cmg::{Cluster2Spe, Gimbals, geometry::{jacobian, momentum}};
+use gnc_core::cmg::{
+    Cluster2Spe, Gimbals,
+    geometry::{jacobian, momentum},
+};
 use gnc_core::{Mat3, Vec3};
 
 /// How a CMG fails.
@@ -99,7 +102,12 @@ impl CmgHardware {
     /// Torque on the body `M^g = −h_g R A_h(β) β̇` over the rotors that spin (N·m).
     pub fn torque_body_nm(&self, beta: &Gimbals, rates: &Gimbals) -> Vec3 {
         let m = self.mask();
-        let masked = [rates[0] * m[0], rates[1] * m[1], rates[2] * m[2], rates[3] * m[3]];
+        let masked = [
+            rates[0] * m[0],
+            rates[1] * m[1],
+            rates[2] * m[2],
+            rates[3] * m[3],
+        ];
         -(self.r() * (jacobian(beta) * nalgebra::Vector4::from(masked))) * self.cluster.h_g_nms()
     }
 
@@ -111,7 +119,11 @@ impl CmgHardware {
 /// `h_p(β_p)` of CMG `p` alone (cluster axes).
 fn single(b: f64, p: usize) -> Vec3 {
     let (s, c) = b.sin_cos();
-    if p < 2 { Vec3::new(c, s, 0.0) } else { Vec3::new(c, 0.0, -s) }
+    if p < 2 {
+        Vec3::new(c, s, 0.0)
+    } else {
+        Vec3::new(c, 0.0, -s)
+    }
 }
 
 #[cfg(test)]
@@ -136,7 +148,10 @@ mod tests {
         let h3 = Vec3::new(beta[2].cos(), 0.0, -beta[2].sin()) * 25.0;
         assert!((full - off - h3).norm() < 1e-12);
         let stuck = hw(Some((1, CmgFailureKind::Stuck)));
-        assert_eq!(stuck.limited_command(&[2.0, 0.5, -3.0, 0.1]), [1.0, 0.0, -1.0, 0.1]);
+        assert_eq!(
+            stuck.limited_command(&[2.0, 0.5, -3.0, 0.1]),
+            [1.0, 0.0, -1.0, 0.1]
+        );
     }
 
     #[test]

@@ -5,18 +5,21 @@
 //! truth, `Fsw::step` runs and its held command applies over `[t_s, t_s + T_q)`, which the
 //! RK4 integrator covers with whole steps: every control instant is a step boundary.
 use super::metrics::ErrorStats;
-use super::schema::{Actuator, Scenario};
-use super::topics::{ActuatorMsg, Channels, FswMsg, SensorMsg, TruthMsg};
+use super::schema::{Actuator, CmgConfig, GravityModel, Scenario};
+use super::topics::{ActuatorMsg, Channels, CmgMsg, FswMsg, SensorMsg, TruthMsg, register_cmg};
 use super::validate::inertia_matrix;
 use crate::SimError;
 use crate::dynamics::{Loads, RigidBody, RigidState, rk4_step};
-use crate::env::{MU_EARTH_M3_S2, R_EARTH_EQ_M, circular_orbit_state};
+use crate::env::{Gravity, J2_EGM96, MU_EARTH_M3_S2, R_EARTH_EQ_M, circular_orbit_state};
+use crate::hardware::cmg_cluster::CmgHardware;
 use crate::hardware::{AttitudeSensor, SensorNoise};
 use crate::log::mcap_log::McapLog;
 use gnc_core::attitude::{attitude_error, dcm_from_quat, euler312_from_quat, quat_from_euler312};
+use gnc_core::cmg::envelope::{envelope_ratio, gimbal_angles_on_surface};
+use gnc_core::cmg::{CmgActuator, CmgActuatorParams, Gimbals};
 use gnc_core::control::AttitudeLawParams;
-use gnc_core::fsw::{Fsw, FswParams, IdealTorque};
-use gnc_core::guidance::OrbitalHold;
+use gnc_core::fsw::{Fsw, FswParams, IdealTorque, SensorPacket, Telemetry};
+use gnc_core::guidance::{AttitudeGuidance, OrbitalHold, SlewParams};
 use gnc_core::{Quat, Vec3};
 use serde::Serialize;
 use std::path::PathBuf;
@@ -61,6 +64,25 @@ pub struct AttitudeMetrics {
     pub final_h_body_nms: [f64; 3],
     /// Minor frames with a non-nominal FSW status.
     pub flagged_frames: u64,
+    /// CMG figures (absent with the ideal actuator).
+    pub cmg: Option<CmgMetrics>,
+}
+
+/// Figures of merit of the CMG cluster over the run.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct CmgMetrics {
+    /// `max |f_ρ(β)|` over the run, after the first control period.
+    pub max_abs_f_rho: f64,
+    /// `|f_ρ(β)|` at the end.
+    pub final_abs_f_rho: f64,
+    /// Smallest `min(|sin(β2 − β1)|, |sin(β3 − β4)|)` over the run.
+    pub min_pair_det: f64,
+    /// Largest envelope usage `|h_x|/max|h_x|` (1 = boundary).
+    pub max_envelope_ratio: f64,
+    /// Largest gimbal-rate command (rad/s).
+    pub max_rate_cmd_rad_s: f64,
+    /// Control instants with a saturated or near-singular command.
+    pub limited_control_frames: u64,
 }
 
 /// What a run reports (also written as `summary.json`).
@@ -100,6 +122,12 @@ pub struct Series {
     pub torque_cmd_body_nm: Vec<[f64; 3]>,
     pub eps_f_rad: Vec<[f64; 3]>,
     pub status: Vec<u16>,
+    /// CMG gimbal angles (empty without CMGs).
+    pub beta_rad: Vec<[f64; 4]>,
+    /// CMG gimbal-rate commands (empty without CMGs).
+    pub gimbal_rate_cmd_rad_s: Vec<[f64; 4]>,
+    /// `f_ρ(β)` (empty without CMGs).
+    pub f_rho: Vec<f64>,
 }
 
 /// Result of a run.
@@ -120,8 +148,9 @@ fn deg(v: &[f64; 3]) -> Vec3 {
     Vec3::new(v[0], v[1], v[2]).map(f64::to_radians)
 }
 
-/// Initial truth state: circular orbit, attitude offset from the orbital frame.
-fn initial_state(s: &Scenario) -> Result<RigidState, SimError> {
+/// Initial truth state: circular orbit, attitude offset from the orbital frame, gimbal
+/// angles realising the requested initial momentum on `f_ρ = 0`.
+fn initial_state(s: &Scenario, cmg: Option<&CmgHardware>) -> Result<RigidState, SimError> {
     let o = &s.orbit;
     let (r, v) = circular_orbit_state(
         MU_EARTH_M3_S2,
@@ -141,12 +170,30 @@ fn initial_state(s: &Scenario) -> Result<RigidState, SimError> {
     let q = orb.q_target_eci * offset;
     // Body rate = orbital-frame rate seen in body axes + the relative rate.
     let omega = dcm_from_quat(&offset) * orb.omega_target_rad_s + deg(&a.rate_rel_orbital_deg_s);
+    let beta = match (cmg, &s.actuator) {
+        (Some(hw), Actuator::Cmg2spe(c)) => initial_gimbals(hw, c)?,
+        _ => [0.0; 4],
+    };
     Ok(RigidState {
         r_eci_m: r,
         v_eci_m_s: v,
         q_body_eci: q,
         omega_body_rad_s: omega,
         h_body_nms: Vec3::zeros(),
+        beta_rad: beta,
+        beta_rate_rad_s: [0.0; 4],
+    })
+}
+
+fn initial_gimbals(hw: &CmgHardware, c: &CmgConfig) -> Result<Gimbals, SimError> {
+    let h_body = Vec3::from(c.initial_h_body_nms);
+    let h_cluster = hw.cluster.r_body_cluster().transpose() * h_body / hw.cluster.h_g_nms();
+    gimbal_angles_on_surface(&h_cluster, c.rho).ok_or_else(|| {
+        SimError::Param(gnc_core::ParamError {
+            field: "actuator.initial_h_body_nms",
+            value: h_body.norm(),
+            allowed: "inside the cluster's momentum envelope",
+        })
     })
 }
 
@@ -158,6 +205,72 @@ fn finite_state(x: &RigidState) -> bool {
         .chain(x.h_body_nms.iter())
         .all(|c| c.is_finite())
         && x.q_body_eci.coords.iter().all(|c| c.is_finite())
+        && x.beta_rad
+            .iter()
+            .chain(x.beta_rate_rad_s.iter())
+            .all(|c| c.is_finite())
+}
+
+/// The flight application, with the actuator the scenario asks for.
+enum FlightApp {
+    Ideal(Fsw<IdealTorque>),
+    Cmg(Fsw<CmgActuator>),
+}
+
+/// One minor frame's result, actuator-independent.
+struct FrameOut {
+    telemetry: Telemetry,
+    loads: Loads,
+}
+
+impl FlightApp {
+    fn step(&mut self, packet: &SensorPacket) -> FrameOut {
+        match self {
+            FlightApp::Ideal(f) => {
+                let o = f.step(packet);
+                FrameOut {
+                    telemetry: o.telemetry,
+                    loads: Loads {
+                        torque_actuator_body_nm: o.command,
+                        ..Default::default()
+                    },
+                }
+            }
+            FlightApp::Cmg(f) => {
+                let o = f.step(packet);
+                FrameOut {
+                    telemetry: o.telemetry,
+                    loads: Loads {
+                        gimbal_rate_cmd_rad_s: o.command,
+                        ..Default::default()
+                    },
+                }
+            }
+        }
+    }
+}
+
+fn cmg_params(c: &CmgConfig) -> CmgActuatorParams {
+    CmgActuatorParams {
+        h_g_nms: c.h_g_nms,
+        r_body_cluster: dcm_from_quat(&quat_from_euler312(&deg(&c.mount_euler312_deg))).transpose(),
+        rho: c.rho,
+        k_f_per_s: c.k_f_per_s,
+        rate_max_rad_s: c.rate_max_rad_s,
+        rate_quantum_rad_s: c.rate_quantum_rad_s,
+        delta_sing: c.delta_sing,
+        lambda0: c.lambda0,
+    }
+}
+
+/// Running CMG statistics.
+struct CmgStats {
+    max_abs_f: f64,
+    final_abs_f: f64,
+    min_det: f64,
+    max_env: f64,
+    max_rate: f64,
+    limited: u64,
 }
 
 /// Runs a validated scenario.
@@ -166,17 +279,6 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
     let seed = opts.seed.unwrap_or(s.simulation.seed);
     let t_q = s.sensors.t_q_s;
     let j = inertia_matrix(&s.spacecraft.inertia_kg_m2);
-    let body = RigidBody {
-        mass_kg: s.spacecraft.mass_kg,
-        inertia_kg_m2: j,
-        inertia_inv: j.try_inverse().ok_or(gnc_core::ParamError {
-            field: "spacecraft.inertia_kg_m2",
-            value: j.determinant(),
-            allowed: "invertible",
-        })?,
-        mu_m3_s2: MU_EARTH_M3_S2,
-        gravity_gradient: s.spacecraft.gravity_gradient,
-    };
     let f = &s.fsw;
     let law = AttitudeLawParams {
         t_u_s: f.t_u_s,
@@ -186,21 +288,67 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
         inertia_kg_m2: j,
     };
     let q_target_orb = quat_from_euler312(&deg(&f.target_euler312_deg));
+    let slew = f.slew.as_ref().map(|sl| SlewParams {
+        t_start_s: sl.start_s,
+        duration_s: sl.duration_s,
+        q_body_orb_end: quat_from_euler312(&deg(&sl.to_euler312_deg)),
+    });
     let params = FswParams {
         t_q_s: t_q,
         t_f_s: f.t_f_s,
         law,
         q_body_orb_target: q_target_orb,
+        slew,
     };
-    let Actuator::IdealTorque { max_torque_nm } = s.actuator;
-    let mut fsw = Fsw::new(&params, IdealTorque::new(max_torque_nm)?)?;
-    let truth_guidance = OrbitalHold::new(&q_target_orb)?;
+    let (mut app, cmg_hw, cmg_cfg) = match &s.actuator {
+        Actuator::IdealTorque { max_torque_nm } => (
+            FlightApp::Ideal(Fsw::new(&params, IdealTorque::new(*max_torque_nm)?)?),
+            None,
+            None,
+        ),
+        Actuator::Cmg2spe(c) => {
+            let p = cmg_params(c);
+            let act = CmgActuator::new(&p)?;
+            let hw = CmgHardware {
+                cluster: *act.cluster(),
+                rate_limit_rad_s: c.hw_rate_limit_rad_s,
+                servo_lag_s: c.servo_lag_s,
+                failure: None,
+            };
+            (
+                FlightApp::Cmg(Fsw::new(&params, act)?),
+                Some(hw),
+                Some(c.as_ref()),
+            )
+        }
+    };
+    let mut body = RigidBody {
+        mass_kg: s.spacecraft.mass_kg,
+        inertia_kg_m2: j,
+        inertia_inv: j.try_inverse().ok_or(gnc_core::ParamError {
+            field: "spacecraft.inertia_kg_m2",
+            value: j.determinant(),
+            allowed: "invertible",
+        })?,
+        mu_m3_s2: MU_EARTH_M3_S2,
+        gravity: match s.environment.gravity {
+            GravityModel::PointMass => Gravity::PointMass,
+            GravityModel::J2 => Gravity::J2 {
+                j2: J2_EGM96,
+                re_m: R_EARTH_EQ_M,
+            },
+        },
+        gravity_gradient: s.spacecraft.gravity_gradient,
+        cmg: cmg_hw,
+    };
+    let truth_guidance = AttitudeGuidance::new(&q_target_orb, slew.as_ref())?;
     let mut sensor = AttitudeSensor::new(
         SensorNoise {
             attitude_rad: s.sensors.attitude_noise_arcsec / ARCSEC_PER_RAD,
             rate_rad_s: s.sensors.rate_noise_rad_s,
             position_m: s.sensors.position_noise_m,
             velocity_m_s: s.sensors.velocity_noise_m_s,
+            gimbal_rad: cmg_cfg.map_or(0.0, |c| c.gimbal_noise_rad),
         },
         seed,
     );
@@ -213,12 +361,17 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
             })?;
             let mut log = McapLog::create(&dir.join("run.mcap"))?;
             let ch = Channels::register(&mut log)?;
-            Some((log, ch))
+            let cmg_ch = if cmg_hw.is_some() {
+                Some(register_cmg(&mut log)?)
+            } else {
+                None
+            };
+            Some((log, ch, cmg_ch))
         }
         None => None,
     };
 
-    let mut x = initial_state(s)?;
+    let mut x = initial_state(s, cmg_hw.as_ref())?;
     let n_frames = (s.simulation.duration_s / t_q).round() as u64;
     let sub_steps = (t_q / s.simulation.dt_dynamics_s).round().max(1.0) as u64;
     let h = t_q / sub_steps as f64;
@@ -226,6 +379,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
     let epoch_ns = (s.epoch.unix_utc_s * 1e9).round() as u64;
     let settle = s.metrics.settle_after_s;
     let progress_every = (n_frames / 200).max(1);
+    let failure = cmg_cfg.and_then(|c| c.failure.clone());
 
     let mut stats = ErrorStats::default();
     let mut series = Series::default();
@@ -235,20 +389,43 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
     let mut interrupted = false;
     let mut frames = 0_u64;
     let mut t = 0.0;
+    let mut cstats = CmgStats {
+        max_abs_f: 0.0,
+        final_abs_f: 0.0,
+        min_det: f64::INFINITY,
+        max_env: 0.0,
+        max_rate: 0.0,
+        limited: 0,
+    };
 
     for frame in 0..=n_frames {
         t = frame as f64 * t_q;
-        let packet = sensor.measure(t, &x);
-        let out = fsw.step(&packet);
+        if let (Some(fl), Some(hw)) = (&failure, body.cmg.as_mut()) {
+            let idx = usize::from(fl.cmg - 1);
+            if t >= fl.at_s && hw.failure.is_none() {
+                hw.failure = Some((idx, fl.kind));
+            }
+            if let FlightApp::Cmg(fsw) = &mut app {
+                if t >= fl.at_s + fl.detection_delay_s
+                    && fsw.actuator().telemetry().failed.is_none()
+                {
+                    fsw.actuator_mut().set_failed(Some(idx));
+                }
+            }
+        }
+        let h_total = body.momentum_body_nms(&x);
+        let packet = sensor.measure(t, &x, &h_total);
+        let out = app.step(&packet);
         frames += 1;
-        if !out.telemetry.status.nominal() {
+        let tm = out.telemetry;
+        if !tm.status.nominal() {
             flagged += 1;
         }
-        let torque = out.command;
+        let torque = tm.torque_expected_body_nm;
         max_torque = max_torque.max(torque.amax());
 
         // True error against the same guidance programme, from the true state.
-        let (angle, axes) = match truth_guidance.target(&x.r_eci_m, &x.v_eci_m_s) {
+        let (angle, axes) = match truth_guidance.target(t, &x.r_eci_m, &x.v_eci_m_s) {
             Some(tgt) => {
                 let e = attitude_error(
                     &x.q_body_eci,
@@ -271,8 +448,58 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
             stats.add(angle, &axes);
         }
 
+        let cmg_msg = match (&app, body.cmg.as_ref()) {
+            (FlightApp::Cmg(fsw), Some(hw)) => {
+                let ct = fsw.actuator().telemetry();
+                let u = out.loads.gimbal_rate_cmd_rad_s;
+                let rates = hw.rates(&x.beta_rate_rad_s, &u);
+                let h_c = hw.cluster.r_body_cluster().transpose()
+                    * hw.momentum_body_nms(&x.beta_rad)
+                    / hw.cluster.h_g_nms();
+                let hl = &ct.health;
+                let env = envelope_ratio(&h_c);
+                if tm.control_frame {
+                    if frame > 0 {
+                        cstats.max_abs_f = cstats.max_abs_f.max(hl.f_rho.abs());
+                    }
+                    cstats.final_abs_f = hl.f_rho.abs();
+                    cstats.min_det = cstats
+                        .min_det
+                        .min(hl.det_pair12.abs().min(hl.det_pair34.abs()));
+                    cstats.max_env = cstats.max_env.max(env);
+                    cstats.max_rate = cstats
+                        .max_rate
+                        .max(u.iter().fold(0.0_f64, |m, v| m.max(v.abs())));
+                    if ct.saturated || !hl.nominal() {
+                        cstats.limited += 1;
+                    }
+                }
+                let health = u16::from(hl.near_singular_12)
+                    | (u16::from(hl.near_singular_34) << 1)
+                    | (u16::from(ct.saturated) << 2)
+                    | (u16::from(hl.invalid_input) << 3);
+                Some(CmgMsg {
+                    t_s: t,
+                    beta_rad: x.beta_rad,
+                    rate_cmd_rad_s: u,
+                    rate_actual_rad_s: rates,
+                    v_rad_s: ct.v_rad_s,
+                    h_body_nms: arr3(&h_total),
+                    f_rho: hl.f_rho,
+                    det_pair12: hl.det_pair12,
+                    det_pair34: hl.det_pair34,
+                    det_system: hl.det_system,
+                    envelope_ratio: env,
+                    health,
+                    failed_hw: hw.failure.map_or(0, |(k, _)| k as u8 + 1),
+                    failed_fsw: ct.failed.map_or(0, |k| k as u8 + 1),
+                })
+            }
+            _ => None,
+        };
+
         if frame % log_every == 0 {
-            if let Some((log, ch)) = log.as_mut() {
+            if let Some((log, ch, cmg_ch)) = log.as_mut() {
                 let ts = epoch_ns + (t * 1e9).round() as u64;
                 log.write(
                     ch.truth,
@@ -283,7 +510,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
                         v_eci_m_s: arr3(&x.v_eci_m_s),
                         q_body_eci: arr4(&x.q_body_eci),
                         omega_body_rad_s: arr3(&x.omega_body_rad_s),
-                        h_body_nms: arr3(&x.h_body_nms),
+                        h_body_nms: arr3(&h_total),
                         att_err_euler312_arcsec: axes,
                         att_err_angle_arcsec: angle,
                     },
@@ -300,7 +527,6 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
                         h_body_nms: arr3(&packet.h_body_nms),
                     },
                 )?;
-                let tm = &out.telemetry;
                 log.write(
                     ch.fsw,
                     ts,
@@ -323,10 +549,13 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
                     &ActuatorMsg {
                         t_s: t,
                         torque_cmd_body_nm: arr3(&torque),
-                        h_body_nms: arr3(&x.h_body_nms),
+                        h_body_nms: arr3(&h_total),
                         limited: tm.status.has(gnc_core::fsw::FswStatus::ACTUATOR_LIMITED),
                     },
                 )?;
+                if let (Some(cc), Some(m)) = (cmg_ch, &cmg_msg) {
+                    log.write(*cc, ts, m)?;
+                }
             }
             if opts.record_series {
                 series.t_s.push(t);
@@ -334,10 +563,15 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
                 series.att_err_angle_arcsec.push(angle);
                 series.omega_body_rad_s.push(arr3(&x.omega_body_rad_s));
                 series.q_body_eci.push(arr4(&x.q_body_eci));
-                series.h_body_nms.push(arr3(&x.h_body_nms));
+                series.h_body_nms.push(arr3(&h_total));
                 series.torque_cmd_body_nm.push(arr3(&torque));
-                series.eps_f_rad.push(arr3(&out.telemetry.eps_f_rad));
-                series.status.push(out.telemetry.status.0);
+                series.eps_f_rad.push(arr3(&tm.eps_f_rad));
+                series.status.push(tm.status.0);
+                if let Some(m) = &cmg_msg {
+                    series.beta_rad.push(m.beta_rad);
+                    series.gimbal_rate_cmd_rad_s.push(m.rate_cmd_rad_s);
+                    series.f_rho.push(m.f_rho);
+                }
             }
         }
         if frame == n_frames {
@@ -357,12 +591,8 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
             }
         }
 
-        let loads = Loads {
-            torque_actuator_body_nm: torque,
-            force_body_n: Vec3::zeros(),
-        };
         for _ in 0..sub_steps {
-            x = rk4_step(&body, &x, &loads, h);
+            x = rk4_step(&body, &x, &out.loads, h);
         }
         if !finite_state(&x) {
             // The log (dropped on return) keeps every message written so far.
@@ -377,7 +607,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
     }
 
     let (messages, mcap_path) = match log {
-        Some((log, _)) => {
+        Some((log, _, _)) => {
             let path = log.path().display().to_string();
             (log.finish()?, Some(path))
         }
@@ -405,8 +635,16 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
             att_err_rms_axis_arcsec: stats.rms_axis(),
             last_above_60_arcsec_s: last_above_60,
             max_torque_cmd_nm: max_torque,
-            final_h_body_nms: arr3(&x.h_body_nms),
+            final_h_body_nms: arr3(&body.momentum_body_nms(&x)),
             flagged_frames: flagged,
+            cmg: body.cmg.map(|_| CmgMetrics {
+                max_abs_f_rho: cstats.max_abs_f,
+                final_abs_f_rho: cstats.final_abs_f,
+                min_pair_det: cstats.min_det,
+                max_envelope_ratio: cstats.max_env,
+                max_rate_cmd_rad_s: cstats.max_rate,
+                limited_control_frames: cstats.limited,
+            }),
         },
     };
     if let Some(dir) = &opts.out_dir {

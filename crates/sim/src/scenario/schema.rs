@@ -34,6 +34,9 @@ pub struct Scenario {
     /// Torque actuator.
     #[serde(default)]
     pub actuator: Actuator,
+    /// Environment models.
+    #[serde(default)]
+    pub environment: Environment,
     /// Which figures of merit to compute.
     #[serde(default)]
     pub metrics: Metrics,
@@ -210,6 +213,21 @@ pub struct FswConfig {
     /// Held attitude relative to the orbital frame, 3-1-2 angles (roll, yaw, pitch; deg).
     #[serde(default)]
     pub target_euler312_deg: [f64; 3],
+    /// Optional eigenaxis slew to another orbital-frame attitude.
+    #[serde(default)]
+    pub slew: Option<Slew>,
+}
+
+/// An eigenaxis slew (SPEC §1 guidance; profile in `gnc_core::guidance::slew`).
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Slew {
+    /// Start time (s).
+    pub start_s: f64,
+    /// Duration (s).
+    pub duration_s: f64,
+    /// Final attitude relative to the orbital frame, 3-1-2 angles (deg).
+    pub to_euler312_deg: [f64; 3],
 }
 
 fn eo_law() -> gnc_core::control::AttitudeLawParams {
@@ -240,6 +258,7 @@ impl Default for FswConfig {
             tau2_s: default_tau2(),
             k_per_s2: default_k(),
             target_euler312_deg: [0.0; 3],
+            slew: None,
         }
     }
 }
@@ -253,6 +272,8 @@ pub enum Actuator {
         /// Per-axis torque limit (N·m).
         max_torque_nm: f64,
     },
+    /// The 2-SPE cluster of four CMGs (SPEC §2).
+    Cmg2spe(Box<CmgConfig>),
 }
 
 impl Default for Actuator {
@@ -261,6 +282,126 @@ impl Default for Actuator {
             max_torque_nm: 20.0,
         }
     }
+}
+
+fn eo_cmg() -> gnc_core::cmg::CmgActuatorParams {
+    gnc_core::cmg::CmgActuatorParams::eo_default()
+}
+fn d_h_g() -> f64 {
+    eo_cmg().h_g_nms
+}
+fn d_rho() -> f64 {
+    eo_cmg().rho
+}
+fn d_k_f() -> f64 {
+    eo_cmg().k_f_per_s
+}
+fn d_rate_max() -> f64 {
+    eo_cmg().rate_max_rad_s
+}
+fn d_quantum() -> f64 {
+    eo_cmg().rate_quantum_rad_s
+}
+fn d_delta() -> f64 {
+    eo_cmg().delta_sing
+}
+fn d_lambda() -> f64 {
+    eo_cmg().lambda0
+}
+fn d_hw_limit() -> f64 {
+    1.2
+}
+
+/// The CMG cluster: flight law parameters and hardware.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct CmgConfig {
+    /// Rotor momentum `h_g` (N·m·s).
+    #[serde(default = "d_h_g")]
+    pub h_g_nms: f64,
+    /// Cluster mounting: 3-1-2 angles of the cluster basis in body axes (deg).
+    #[serde(default)]
+    pub mount_euler312_deg: [f64; 3],
+    /// Distribution parameter `ρ` (0 < ρ < 1).
+    #[serde(default = "d_rho")]
+    pub rho: f64,
+    /// `k_f` of `Φ_ρ = −k_f f_ρ` (1/s).
+    #[serde(default = "d_k_f")]
+    pub k_f_per_s: f64,
+    /// Commanded-rate saturation `β̇^m` (rad/s).
+    #[serde(default = "d_rate_max")]
+    pub rate_max_rad_s: f64,
+    /// Rate quantum `β̇_0` (rad/s).
+    #[serde(default = "d_quantum")]
+    pub rate_quantum_rad_s: f64,
+    /// Singular threshold on the pair determinants.
+    #[serde(default = "d_delta")]
+    pub delta_sing: f64,
+    /// Damping of the singularity-robust inverse.
+    #[serde(default = "d_lambda")]
+    pub lambda0: f64,
+    /// Hardware gimbal-rate limit (rad/s).
+    #[serde(default = "d_hw_limit")]
+    pub hw_rate_limit_rad_s: f64,
+    /// Gimbal servo time constant (s; 0 = ideal).
+    #[serde(default)]
+    pub servo_lag_s: f64,
+    /// Initial cluster momentum (N·m·s, body axes), realised on `f_ρ = 0`.
+    #[serde(default)]
+    pub initial_h_body_nms: [f64; 3],
+    /// Gimbal-angle measurement noise, 1σ (rad).
+    #[serde(default)]
+    pub gimbal_noise_rad: f64,
+    /// Failure injection.
+    #[serde(default)]
+    pub failure: Option<CmgFailure>,
+}
+
+/// One CMG failing at a given time.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct CmgFailure {
+    /// Which CMG (1..4).
+    pub cmg: u8,
+    /// When it fails (s).
+    pub at_s: f64,
+    /// `stuck` or `rotor_off`.
+    pub kind: crate::hardware::cmg_cluster::CmgFailureKind,
+    /// Delay before the flight software is told and switches to the three-CMG law (s).
+    #[serde(default = "d_detect")]
+    pub detection_delay_s: f64,
+}
+
+fn d_detect() -> f64 {
+    1.0
+}
+
+/// Environment models.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Environment {
+    /// `point_mass` or `j2`.
+    #[serde(default)]
+    pub gravity: GravityModel,
+}
+
+impl Default for Environment {
+    fn default() -> Self {
+        Self {
+            gravity: GravityModel::PointMass,
+        }
+    }
+}
+
+/// Orbit gravity model.
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum GravityModel {
+    /// Central term only.
+    #[default]
+    PointMass,
+    /// Central + J2 (EGM96 value).
+    J2,
 }
 
 /// Figures of merit.

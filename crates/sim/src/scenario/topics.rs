@@ -53,6 +53,60 @@ pub struct ActuatorMsg {
     pub limited: bool,
 }
 
+/// `/cmg/state`: the CMG cluster (hardware and flight law).
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct CmgMsg {
+    pub t_s: f64,
+    /// True gimbal angles β (rad).
+    pub beta_rad: [f64; 4],
+    /// Held command u = Sat(β̇^m, Qntr(β̇_0, v)) (rad/s).
+    pub rate_cmd_rad_s: [f64; 4],
+    /// Actual gimbal rates (rad/s).
+    pub rate_actual_rad_s: [f64; 4],
+    /// Unquantised law solution v (rad/s).
+    pub v_rad_s: [f64; 4],
+    /// Cluster momentum H (N·m·s, body axes).
+    pub h_body_nms: [f64; 3],
+    /// Distribution function f_ρ(β) at the last solve.
+    pub f_rho: f64,
+    pub det_pair12: f64,
+    pub det_pair34: f64,
+    pub det_system: f64,
+    /// |h_x| / max|h_x|(h_y, h_z): envelope usage (1 = boundary).
+    pub envelope_ratio: f64,
+    /// Health bits: 1 pair 1-2 near singular, 2 pair 3-4, 4 saturated, 8 invalid input.
+    pub health: u16,
+    /// Failed CMG in the hardware (1..4, 0 = none).
+    pub failed_hw: u8,
+    /// Failed CMG as known to the flight law (1..4, 0 = none).
+    pub failed_fsw: u8,
+}
+
+/// Registers `/cmg/state`.
+pub fn register_cmg(log: &mut McapLog) -> Result<ChannelId, LogError> {
+    use FieldKind::{Array, Integer, Scalar, Vec3};
+    let schema = json_schema_for_f64_fields(
+        "gnc.CmgState",
+        &[
+            ("t_s", Scalar),
+            ("beta_rad", Array(4)),
+            ("rate_cmd_rad_s", Array(4)),
+            ("rate_actual_rad_s", Array(4)),
+            ("v_rad_s", Array(4)),
+            ("h_body_nms", Vec3),
+            ("f_rho", Scalar),
+            ("det_pair12", Scalar),
+            ("det_pair34", Scalar),
+            ("det_system", Scalar),
+            ("envelope_ratio", Scalar),
+            ("health", Integer),
+            ("failed_hw", Integer),
+            ("failed_fsw", Integer),
+        ],
+    );
+    log.add_channel("/cmg/state", "gnc.CmgState", &schema)
+}
+
 /// The channel ids of a run.
 #[derive(Clone, Copy, Debug)]
 pub struct Channels {

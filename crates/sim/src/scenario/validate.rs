@@ -151,9 +151,29 @@ pub fn validate(s: &Scenario) -> Result<(), Invalid> {
         in_range(f, x, -360.0, 360.0)
     })?;
 
+    if let Some(sl) = &f.slew {
+        in_range("fsw.slew.start_s", sl.start_s, 0.0, sim.duration_s)?;
+        positive_max("fsw.slew.duration_s", sl.duration_s, 1e6)?;
+        each3("fsw.slew.to_euler312_deg", &sl.to_euler312_deg, |f, x| {
+            in_range(f, x, -360.0, 360.0)
+        })?;
+    }
     match &s.actuator {
         Actuator::IdealTorque { max_torque_nm } => {
             positive_max("actuator.max_torque_nm", *max_torque_nm, 1e6)?
+        }
+        Actuator::Cmg2spe(c) => {
+            validate_cmg(c, sim.duration_s)?;
+            // RK4 on the servo lag is stable for h < 2.78 T_s; ask for h ≤ T_s (accurate too).
+            check(
+                "simulation.dt_dynamics_s",
+                sim.dt_dynamics_s,
+                c.servo_lag_s == 0.0 || sim.dt_dynamics_s <= c.servo_lag_s,
+                &format!(
+                    "≤ actuator.servo_lag_s = {} when a servo lag is modelled",
+                    c.servo_lag_s
+                ),
+            )?;
         }
     }
     check(
@@ -162,6 +182,61 @@ pub fn validate(s: &Scenario) -> Result<(), Invalid> {
         s.metrics.settle_after_s >= 0.0 && s.metrics.settle_after_s < sim.duration_s,
         &format!("0 ≤ value < simulation.duration_s = {}", sim.duration_s),
     )?;
+    Ok(())
+}
+
+fn validate_cmg(c: &super::schema::CmgConfig, duration_s: f64) -> Result<(), Invalid> {
+    positive_max("actuator.h_g_nms", c.h_g_nms, 1e5)?;
+    each3(
+        "actuator.mount_euler312_deg",
+        &c.mount_euler312_deg,
+        |f, x| in_range(f, x, -360.0, 360.0),
+    )?;
+    check(
+        "actuator.rho",
+        c.rho,
+        c.rho > 0.0 && c.rho < 1.0,
+        "0 < value < 1",
+    )?;
+    in_range("actuator.k_f_per_s", c.k_f_per_s, 0.0, 100.0)?;
+    positive_max("actuator.rate_max_rad_s", c.rate_max_rad_s, 10.0)?;
+    check(
+        "actuator.rate_quantum_rad_s",
+        c.rate_quantum_rad_s,
+        c.rate_quantum_rad_s > 0.0 && c.rate_quantum_rad_s <= c.rate_max_rad_s,
+        &format!("0 < value ≤ actuator.rate_max_rad_s = {}", c.rate_max_rad_s),
+    )?;
+    check(
+        "actuator.delta_sing",
+        c.delta_sing,
+        c.delta_sing > 0.0 && c.delta_sing < 1.0,
+        "0 < value < 1",
+    )?;
+    positive_max("actuator.lambda0", c.lambda0, 10.0)?;
+    positive_max("actuator.hw_rate_limit_rad_s", c.hw_rate_limit_rad_s, 20.0)?;
+    in_range("actuator.servo_lag_s", c.servo_lag_s, 0.0, 10.0)?;
+    in_range("actuator.gimbal_noise_rad", c.gimbal_noise_rad, 0.0, 0.1)?;
+    let cap = 2.0 * c.h_g_nms;
+    each3(
+        "actuator.initial_h_body_nms",
+        &c.initial_h_body_nms,
+        |f, x| in_range(f, x, -cap, cap),
+    )?;
+    if let Some(fl) = &c.failure {
+        check(
+            "actuator.failure.cmg",
+            f64::from(fl.cmg),
+            (1..=4).contains(&fl.cmg),
+            "1, 2, 3 or 4",
+        )?;
+        in_range("actuator.failure.at_s", fl.at_s, 0.0, duration_s)?;
+        in_range(
+            "actuator.failure.detection_delay_s",
+            fl.detection_delay_s,
+            0.0,
+            1e6,
+        )?;
+    }
     Ok(())
 }
 
