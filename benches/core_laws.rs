@@ -4,6 +4,7 @@ use gnc_core::attitude::{
     dcm_from_quat, euler312_from_quat, mrp_from_quat, quat_from_dcm, quat_from_euler312,
     quat_from_mrp, quat_propagate,
 };
+use gnc_core::cmg::{CmgActuator, CmgActuatorParams, Distribution, ExplicitLaw, GimbalRateCommand};
 use gnc_core::control::{AttitudeLaw, AttitudeLawInput, AttitudeLawParams};
 use gnc_core::fsw::{Fsw, FswParams, IdealTorque, SensorPacket};
 use gnc_core::{Mat3, Quat, Vec3};
@@ -92,5 +93,36 @@ fn bench_conversions(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench_law, bench_fsw, bench_conversions);
+fn bench_cmg(c: &mut Criterion) {
+    let law = ExplicitLaw::new(Distribution::new(0.5, 0.5).unwrap(), 0.05, 0.05).unwrap();
+    let cmd = GimbalRateCommand::new(1.0, 1e-4).unwrap();
+    let beta = [0.4, 2.6, -0.3, 2.9];
+    let m = Vec3::new(0.01, -0.02, 0.015);
+    c.bench_function("cmg_explicit_law_plus_quantisation", |b| {
+        b.iter(|| cmd.apply(&law.solve(black_box(&beta), black_box(&m)).v_rad_s))
+    });
+    let params = FswParams {
+        t_q_s: 0.125,
+        t_f_s: 0.25,
+        law: AttitudeLawParams::eo_default(inertia()),
+        q_body_orb_target: Quat::identity(),
+        slew: None,
+    };
+    let mut fsw = Fsw::new(
+        &params,
+        CmgActuator::new(&CmgActuatorParams::eo_default()).unwrap(),
+    )
+    .unwrap();
+    let mut pk = packet(100.0);
+    pk.gimbal_angles_rad = beta;
+    c.bench_function("fsw_minor_frame_pair_cmg", |b| {
+        b.iter(|| {
+            let a = fsw.step(black_box(&pk));
+            let b2 = fsw.step(black_box(&pk));
+            (a.command, b2.command)
+        })
+    });
+}
+
+criterion_group!(benches, bench_law, bench_fsw, bench_conversions, bench_cmg);
 criterion_main!(benches);

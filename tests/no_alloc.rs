@@ -1,21 +1,24 @@
 //! Every `gnc-core` step runs without touching the heap: a counting global allocator
 //! counts allocations made on this thread while the flight laws step.
 use gnc_core::attitude::{euler312_from_quat, mrp_from_quat, quat_from_mrp, quat_propagate};
+use gnc_core::cmg::{CmgActuator, CmgActuatorParams};
 use gnc_core::control::AttitudeLawParams;
 use gnc_core::fsw::{Fsw, FswParams, IdealTorque, SensorPacket};
 use gnc_core::{Mat3, Quat, Vec3};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
-use std::sync::atomic::{AtomicU64, Ordering};
 
 struct Counting;
-static ALLOCS: AtomicU64 = AtomicU64::new(0);
-thread_local! { static ARMED: Cell<bool> = const { Cell::new(false) }; }
+// Both per thread: tests run in parallel threads and must not see each other's allocations.
+thread_local! {
+    static ARMED: Cell<bool> = const { Cell::new(false) };
+    static ALLOCS: Cell<u64> = const { Cell::new(0) };
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
         if ARMED.with(|a| a.get()) {
-            ALLOCS.fetch_add(1, Ordering::Relaxed);
+            ALLOCS.with(|n| n.set(n.get() + 1));
         }
         unsafe { System.alloc(layout) }
     }
@@ -28,11 +31,11 @@ unsafe impl GlobalAlloc for Counting {
 static GLOBAL: Counting = Counting;
 
 fn counted<R>(f: impl FnOnce() -> R) -> (R, u64) {
-    let before = ALLOCS.load(Ordering::Relaxed);
+    let before = ALLOCS.with(Cell::get);
     ARMED.with(|a| a.set(true));
     let r = f();
     ARMED.with(|a| a.set(false));
-    (r, ALLOCS.load(Ordering::Relaxed) - before)
+    (r, ALLOCS.with(Cell::get) - before)
 }
 
 #[test]
@@ -83,6 +86,56 @@ fn fsw_and_attitude_functions_do_not_allocate() {
                 gimbal_angles_rad: [0.0; 4],
             };
             sum += std::hint::black_box(fsw.step(&packet)).command.x;
+        }
+        std::hint::black_box(sum);
+    });
+    assert_eq!(n, 0, "gnc-core allocated {n} times");
+}
+
+#[test]
+fn fsw_with_cmgs_does_not_allocate() {
+    let j = Mat3::from_diagonal(&Vec3::new(1200.0, 1000.0, 800.0));
+    let params = FswParams {
+        t_q_s: 0.125,
+        t_f_s: 0.25,
+        law: AttitudeLawParams::eo_default(j),
+        q_body_orb_target: Quat::identity(),
+        slew: Some(gnc_core::guidance::SlewParams {
+            t_start_s: 10.0,
+            duration_s: 100.0,
+            q_body_orb_end: Quat::new(0.9, 0.2, 0.1, 0.3),
+        }),
+    };
+    let ((), n) = counted(|| {
+        let mut fsw = Fsw::new(
+            &params,
+            CmgActuator::new(&CmgActuatorParams::eo_default()).unwrap(),
+        )
+        .unwrap();
+        let mut sum = 0.0;
+        for s in 0..20_000u32 {
+            let t = f64::from(s) * 0.125;
+            if s == 10_000 {
+                fsw.actuator_mut().set_failed(Some(2));
+            }
+            let packet = SensorPacket {
+                t_s: t,
+                q_body_eci: Quat::new(0.9, 0.1, 0.2, 0.3).normalize(),
+                omega_body_rad_s: Vec3::new(0.0, 0.0, 1.1e-3),
+                r_eci_m: Vec3::new(
+                    6.978e6 * (1.1e-3 * t).cos(),
+                    6.978e6 * (1.1e-3 * t).sin(),
+                    0.0,
+                ),
+                v_eci_m_s: Vec3::new(
+                    -7.56e3 * (1.1e-3 * t).sin(),
+                    7.56e3 * (1.1e-3 * t).cos(),
+                    0.0,
+                ),
+                h_body_nms: Vec3::new(0.1, 0.2, 0.3),
+                gimbal_angles_rad: [0.3, 2.5, -0.2, 2.8],
+            };
+            sum += std::hint::black_box(fsw.step(&packet)).command[0];
         }
         std::hint::black_box(sum);
     });

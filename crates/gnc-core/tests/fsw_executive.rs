@@ -252,7 +252,7 @@ fn t_u_not_a_multiple_of_t_q_is_refused_with_field_name() {
     assert_eq!(new_err(&p), Some("tau1_s[2]"));
     let mut p = fsw_params(0.125, 0.25, 0.0);
     p.q_body_orb_target = Quat::new(0.0, 0.0, 0.0, 0.0);
-    assert_eq!(new_err(&p), Some("q_body_orb"));
+    assert_eq!(new_err(&p), Some("q_body_orb_target"));
     assert!(IdealTorque::new(0.0).is_err());
     assert!(IdealTorque::new(f64::NAN).is_err());
     assert!(IdealTorque::new(f64::NEG_INFINITY).is_err());

@@ -87,6 +87,7 @@ mod tests {
             rate_rad_s: 0.0,
             position_m: 0.0,
             velocity_m_s: 0.0,
+            gimbal_rad: 0.0,
         };
         let x = RigidState {
             r_eci_m: Vec3::new(7e6, 0.0, 0.0),
