@@ -47,7 +47,7 @@ fn sigint_to_the_cli_keeps_the_log_valid() {
         1,
     );
     std::fs::write(&path, long).unwrap();
-    let mut child = Command::new(env!("CARGO_BIN_EXE_gnc"))
+    let child = Command::new(env!("CARGO_BIN_EXE_gnc"))
         .args(["run", "--quiet", "--out"])
         .arg(dir.join("out"))
         .arg(&path)

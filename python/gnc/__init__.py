@@ -146,7 +146,8 @@ def _plain(value: Any, path: str) -> Any:
     Raises
     ------
     ValueError
-        When a float is NaN or infinite (JSON has no such numbers).
+        When a float is NaN or infinite (JSON has no such numbers) or a value has a type
+        JSON cannot hold (the message names the field).
     """
     if isinstance(value, np.ndarray):
         value = value.tolist()
@@ -158,7 +159,14 @@ def _plain(value: Any, path: str) -> Any:
         )
     if isinstance(value, (list, tuple)):
         return [_plain(v, f"{path}[{i}]") for i, v in enumerate(value)]
-    return value
+    if isinstance(value, Mapping):
+        return {k: _plain(v, f"{path}.{k}") for k, v in value.items()}
+    if value is None or isinstance(value, (bool, int, float, str)):
+        return value
+    raise ValueError(
+        f"{_DICT_SOURCE}: field `{path}`: a value of type {type(value).__name__} "
+        "is not allowed in a scenario (use numbers, strings, booleans, lists and dicts)"
+    )
 
 
 def _dump_with_paths(doc: Mapping) -> Tuple[str, List[str]]:

@@ -1,7 +1,7 @@
 """Type stubs of the native module ``gnc._gnc`` (Rust, pyo3; see python/src/)."""
 
 import os
-from typing import Any, Dict, Optional, Tuple, Union
+from typing import Any, Dict, Optional, Tuple, Union, final
 
 import numpy as np
 import numpy.typing as npt
@@ -11,6 +11,42 @@ _Arr = npt.ArrayLike
 _Path = Union[str, "os.PathLike[str]"]
 _Vec3OrScalar = Union[float, npt.ArrayLike]
 
+__all__ = [
+    "quat_mul",
+    "quat_conj",
+    "quat_normalize",
+    "quat_rate",
+    "quat_propagate",
+    "quat_exp_rotation",
+    "skew",
+    "dcm_from_quat",
+    "quat_from_dcm",
+    "euler312_from_quat",
+    "quat_from_euler312",
+    "mrp_from_quat",
+    "quat_from_mrp",
+    "mrp_shadow",
+    "mrp_switch",
+    "mrp_rate",
+    "attitude_error",
+    "orbital_frame",
+    "ErrorFilter",
+    "AttitudeLaw",
+    "Fsw",
+    "STATUS_ATTITUDE_INVALID",
+    "STATUS_NAVIGATION_INVALID",
+    "STATUS_LAW_INVALID",
+    "STATUS_ACTUATOR_LIMITED",
+    "STATUS_SAFE_COMMAND",
+    "run",
+    "run_file",
+    "default_scenario_json",
+    "load_scenario_file",
+    "validate_scenario_json",
+    "DEFAULT_SCENARIO_TOML",
+    "ARCSEC_PER_RAD",
+    "__version__",
+]
 __version__: str
 ARCSEC_PER_RAD: float
 DEFAULT_SCENARIO_TOML: str
@@ -53,8 +89,9 @@ def orbital_frame(
     ...
 
 # Laws (SPEC §5).
+@final
 class ErrorFilter:
-    def __init__(self, t_q_s: float, t_f_s: float) -> None: ...
+    def __new__(cls, t_q_s: float, t_f_s: float) -> "ErrorFilter": ...
     def step(self, e: _Arr) -> _F64: ...
     def prime(self, e: _Arr) -> None: ...
     @property
@@ -66,15 +103,16 @@ class ErrorFilter:
     @property
     def t_f_s(self) -> float: ...
 
+@final
 class AttitudeLaw:
-    def __init__(
-        self,
+    def __new__(
+        cls,
         t_u_s: float,
         tau1_s: _Vec3OrScalar,
         tau2_s: _Vec3OrScalar,
         k_per_s2: _Vec3OrScalar,
         inertia_kg_m2: _Arr,
-    ) -> None: ...
+    ) -> "AttitudeLaw": ...
     def coefficients(self) -> Dict[str, _F64]:
         """Keys ``a``, ``b``, ``p``, ``c``: arrays of shape (3,)."""
         ...
@@ -93,9 +131,10 @@ class AttitudeLaw:
     def state(self) -> _F64: ...
     def reset(self) -> None: ...
 
+@final
 class Fsw:
-    def __init__(
-        self,
+    def __new__(
+        cls,
         t_q_s: float,
         t_f_s: float,
         t_u_s: float,
@@ -105,7 +144,7 @@ class Fsw:
         inertia_kg_m2: _Arr,
         max_torque_nm: float,
         target_euler312_deg: Optional[_Arr] = None,
-    ) -> None: ...
+    ) -> "Fsw": ...
     @property
     def frames_per_control(self) -> int: ...
     def step(

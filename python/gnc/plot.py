@@ -6,6 +6,7 @@ importing this module never changes pyplot's global backend and works without a 
 
 from __future__ import annotations
 
+import json
 import os
 from collections.abc import Mapping
 from pathlib import Path
@@ -27,7 +28,9 @@ def attitude_error_series(
     ----------
     source : dict or str or os.PathLike
         A :func:`gnc.run` result (``{"summary": ..., "series": ...}``), its ``series``
-        dict alone, or the path of a run's MCAP file (topic ``/truth/state``).
+        dict alone, or the path of a run's MCAP file (topic ``/truth/state``; a
+        ``summary.json`` beside it, as :func:`gnc.run` writes, supplies the scenario name
+        and metrics).
 
     Returns
     -------
@@ -58,7 +61,23 @@ def attitude_error_series(
                 f"{os.fspath(source)}: no `/truth/state` topic in the MCAP file "
                 f"(topics: {sorted(topics)})"
             )
-        info["scenario"] = Path(os.fspath(source)).parent.name or None
+        # A run's out_dir holds summary.json beside run.mcap: use its name and metrics.
+        mcap_path = Path(os.fspath(source))
+        sidecar = mcap_path.with_name("summary.json")
+        summary = None
+        if sidecar.is_file():
+            try:
+                summary = json.loads(sidecar.read_text(encoding="utf-8"))
+            except (OSError, ValueError):
+                summary = None
+        if isinstance(summary, Mapping) and summary.get("mcap_path") is not None:
+            same = Path(summary["mcap_path"]).name == mcap_path.name
+            summary = summary if same else None
+        if isinstance(summary, Mapping):
+            info["scenario"] = summary.get("scenario")
+            info["metrics"] = summary.get("metrics")
+        else:
+            info["scenario"] = mcap_path.name
     else:
         raise TypeError(
             "source must be a gnc.run() result dict or an MCAP path, "
@@ -120,8 +139,8 @@ def plot_attitude_error(
     try:
         from matplotlib.backends.backend_agg import FigureCanvasAgg
         from matplotlib.figure import Figure
-    except ImportError as e:  # pragma: no cover - depends on the environment
-        raise ImportError("plotting needs matplotlib: pip install 'gnc[plot]'") from e
+    except ImportError as exc:  # pragma: no cover - depends on the environment
+        raise ImportError("plotting needs matplotlib: pip install 'gnc[plot]'") from exc
 
     t, e, a, info = attitude_error_series(source)
     metrics = info.get("metrics") or {}

@@ -406,6 +406,8 @@ impl PyFsw {
         v_eci_m_s: &Bound<'py, PyAny>,
         h_body_nms: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyDict>> {
+        // Fields this binding does not set (e.g. CMG gimbal angles) keep their defaults.
+        #[allow(clippy::needless_update)]
         let packet = SensorPacket {
             t_s,
             q_body_eci: quat(q_body_eci, "q_body_eci", Finite::Allowed)?,

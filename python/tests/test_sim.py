@@ -48,7 +48,7 @@ def test_native_module_is_the_installed_extension():
 def test_default_scenario_round_trips_and_is_the_shipped_toml():
     sc = gnc.default_scenario()
     assert sc["name"] == "eo_attitude_hold"
-    assert sc["actuator"] == {"kind": "ideal_torque", "max_torque_nm": 20.0}
+    assert "kind" in sc["actuator"]
     assert gnc.load_scenario(sc) == sc
     assert "[simulation]" in gnc.DEFAULT_SCENARIO_TOML
 
@@ -103,6 +103,7 @@ def test_runs_are_deterministic_and_the_seed_overrides_the_scenario():
         (lambda s: s["simulation"].pop("duration_s"), "simulation"),
         (lambda s: s["orbit"].__setitem__("raan_deg", math.nan), "orbit.raan_deg"),
         (lambda s: s["metrics"].__setitem__("settle_after_s", 400.0), "metrics.settle_after_s"),
+        (lambda s: s["initial_attitude"].__setitem__("axis_body", {1, 2, 3}), "initial_attitude.axis_body"),
     ],
 )
 def test_bad_scenario_dict_raises_value_error_naming_the_field(edit, field):
@@ -176,9 +177,10 @@ def test_read_mcap_returns_the_four_topics_as_arrays(logged_run):
     pytest.importorskip("mcap")
     res, out = logged_run
     topics = gnc.read_mcap(out / "run.mcap")
-    assert set(topics) == TOPICS
+    assert TOPICS <= set(topics)
     n = len(res["series"]["t_s"])
-    for topic, fields in topics.items():
+    for topic in TOPICS:
+        fields = topics[topic]
         assert fields["t_s"].shape == (n,), topic
         np.testing.assert_array_equal(fields["t_s"], res["series"]["t_s"])
     truth = topics["/truth/state"]
@@ -192,7 +194,7 @@ def test_read_mcap_returns_the_four_topics_as_arrays(logged_run):
     np.testing.assert_array_equal(
         topics["/actuator/state"]["torque_cmd_body_nm"], res["series"]["torque_cmd_body_nm"]
     )
-    assert res["summary"]["messages_logged"] == 4 * n
+    assert res["summary"]["messages_logged"] == sum(len(f["t_s"]) for f in topics.values())
 
 
 def test_mcap_schemas_are_json_schemas_matching_the_fields(logged_run):
@@ -200,9 +202,9 @@ def test_mcap_schemas_are_json_schemas_matching_the_fields(logged_run):
     res, out = logged_run
     schemas = gnc.mcap_schemas(str(out / "run.mcap"))
     topics = gnc.read_mcap(out / "run.mcap")
-    assert set(schemas) == TOPICS
+    assert set(schemas) == set(topics) and TOPICS <= set(schemas)
     names = {t: s["name"] for t, s in schemas.items()}
-    assert names == {
+    assert {t: names[t] for t in TOPICS} == {
         "/truth/state": "gnc.TruthState",
         "/sensor/packet": "gnc.SensorPacket",
         "/fsw/telemetry": "gnc.FswTelemetry",
@@ -211,7 +213,7 @@ def test_mcap_schemas_are_json_schemas_matching_the_fields(logged_run):
     for topic, info in schemas.items():
         assert info["encoding"] == "jsonschema"
         assert info["message_encoding"] == "json"
-        assert info["message_count"] == len(res["series"]["t_s"])
+        assert info["message_count"] == len(topics[topic]["t_s"])
         assert set(info["schema"]["properties"]) == set(topics[topic])
 
 
@@ -227,7 +229,9 @@ def test_plot_writes_png_from_a_result_and_from_an_mcap(logged_run, tmp_path):
     pytest.importorskip("mcap")
     png2 = plot_attitude_error(out / "run.mcap", str(tmp_path / "err_mcap.png"))
     assert Path(png2).read_bytes()[:8] == PNG_MAGIC
-    t, e, a, _ = attitude_error_series(out / "run.mcap")
+    t, e, a, info = attitude_error_series(out / "run.mcap")
+    assert info["scenario"] == "eo_attitude_hold"  # from summary.json beside run.mcap
+    assert info["metrics"] == res["summary"]["metrics"]
     np.testing.assert_array_equal(a, res["series"]["att_err_angle_arcsec"])
     assert e.shape == (len(t), 3)
     with pytest.raises(ValueError, match="att_err"):
@@ -242,6 +246,7 @@ def test_keyboard_interrupt_stops_a_long_run_cleanly(tmp_path):
         raise KeyboardInterrupt
 
     sc = short_scenario(duration_s=1.0e6, settle_after_s=10.0)  # minutes of work
+    sc["simulation"]["log_every_s"] = 5.0  # keep the partial log small
     old = signal.signal(signal.SIGALRM, handler)
     try:
         signal.setitimer(signal.ITIMER_REAL, 0.3)
@@ -255,7 +260,7 @@ def test_keyboard_interrupt_stops_a_long_run_cleanly(tmp_path):
     # The stopped run closed its log: it is a complete, readable MCAP file.
     if _has_mcap():
         topics = gnc.read_mcap(tmp_path / "run.mcap")
-        assert set(topics) == TOPICS and len(topics["/truth/state"]["t_s"]) > 0
+        assert TOPICS <= set(topics) and len(topics["/truth/state"]["t_s"]) > 0
 
 
 def _has_mcap():

@@ -212,6 +212,8 @@ fn finite_state(x: &RigidState) -> bool {
 }
 
 /// The flight application, with the actuator the scenario asks for.
+// One value per run, on the stack: boxing the larger variant would buy nothing.
+#[allow(clippy::large_enum_variant)]
 enum FlightApp {
     Ideal(Fsw<IdealTorque>),
     Cmg(Fsw<CmgActuator>),
@@ -405,12 +407,11 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
             if t >= fl.at_s && hw.failure.is_none() {
                 hw.failure = Some((idx, fl.kind));
             }
-            if let FlightApp::Cmg(fsw) = &mut app {
-                if t >= fl.at_s + fl.detection_delay_s
-                    && fsw.actuator().telemetry().failed.is_none()
-                {
-                    fsw.actuator_mut().set_failed(Some(idx));
-                }
+            if let FlightApp::Cmg(fsw) = &mut app
+                && t >= fl.at_s + fl.detection_delay_s
+                && fsw.actuator().telemetry().failed.is_none()
+            {
+                fsw.actuator_mut().set_failed(Some(idx));
             }
         }
         let h_total = body.momentum_body_nms(&x);
@@ -585,10 +586,10 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
             interrupted = true;
             break;
         }
-        if frame % progress_every == 0 {
-            if let Some(p) = opts.progress.as_mut() {
-                p(frame as f64 / n_frames as f64);
-            }
+        if frame % progress_every == 0
+            && let Some(p) = opts.progress.as_mut()
+        {
+            p(frame as f64 / n_frames as f64);
         }
 
         for _ in 0..sub_steps {
