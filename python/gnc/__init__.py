@@ -1,8 +1,10 @@
 """gnc — spacecraft GNC flight software (gnc-core) and simulator (sim) from Python.
 
 The native module :mod:`gnc._gnc` (Rust, pyo3) provides the flight laws on numpy float64
-arrays; this package re-exports it and adds scenario runs returning dicts, default
-scenarios and MCAP log reading. Plotting lives in :mod:`gnc.plot` (needs matplotlib).
+arrays (attitude kinematics, the digital attitude law, the 2-SPE CMG cluster of SPEC §2:
+:class:`Cmg2Spe`, :class:`GimbalRateCommand`, :class:`DegradedCmgLaw`); this package
+re-exports it and adds scenario runs returning dicts, default scenarios and MCAP log
+reading. Plotting lives in :mod:`gnc.plot` (needs matplotlib).
 
 Conventions (as in gnc-core and the project SPEC §1):
 
@@ -55,8 +57,11 @@ from ._gnc import (
     STATUS_NAVIGATION_INVALID,
     STATUS_SAFE_COMMAND,
     AttitudeLaw,
+    Cmg2Spe,
+    DegradedCmgLaw,
     ErrorFilter,
     Fsw,
+    GimbalRateCommand,
     attitude_error,
     dcm_from_quat,
     euler312_from_quat,
@@ -88,8 +93,11 @@ __all__ = [
     "STATUS_NAVIGATION_INVALID",
     "STATUS_SAFE_COMMAND",
     "AttitudeLaw",
+    "Cmg2Spe",
+    "DegradedCmgLaw",
     "ErrorFilter",
     "Fsw",
+    "GimbalRateCommand",
     "__version__",
     "attitude_error",
     "dcm_from_quat",
@@ -324,7 +332,8 @@ def run(
         Sensor-noise seed; overrides ``simulation.seed``.
     out_dir : str or os.PathLike, optional
         When given, ``run.mcap`` (topics ``/truth/state``, ``/sensor/packet``,
-        ``/fsw/telemetry``, ``/actuator/state``) and ``summary.json`` are written there.
+        ``/fsw/telemetry``, ``/actuator/state``, and ``/cmg/state`` with the CMG cluster)
+        and ``summary.json`` are written there.
 
     Returns
     -------
@@ -337,7 +346,14 @@ def run(
         one row per logging instant: ``t_s`` (n,), ``att_err_euler312_arcsec`` (n, 3) the
         true error as 3-1-2 (roll, yaw, pitch) angles, ``att_err_angle_arcsec`` (n,),
         ``omega_body_rad_s`` (n, 3), ``q_body_eci`` (n, 4), ``h_body_nms`` (n, 3),
-        ``torque_cmd_body_nm`` (n, 3), ``eps_f_rad`` (n, 3), ``status`` (n,).
+        ``torque_cmd_body_nm`` (n, 3), ``eps_f_rad`` (n, 3), ``status`` (n,). With the
+        CMG cluster (``actuator.kind = "cmg2spe"``) the series also holds ``beta_rad``
+        (n, 4) the gimbal angles, ``gimbal_rate_cmd_rad_s`` (n, 4) the held gimbal-rate
+        commands and ``f_rho`` (n,) the distribution function, and
+        ``summary["metrics"]["cmg"]`` the CMG figures (``max_abs_f_rho``,
+        ``final_abs_f_rho``, ``min_pair_det``, ``max_envelope_ratio``,
+        ``max_rate_cmd_rad_s``, ``limited_control_frames``); without CMGs those series are
+        absent and ``metrics["cmg"]`` is ``None``.
 
     Raises
     ------
@@ -447,7 +463,8 @@ def read_mcap(path: PathLike) -> Dict[str, Dict[str, np.ndarray]]:
     -------
     dict
         ``{topic: {field: numpy.ndarray}}`` with one row per message in log-time order:
-        scalars stack to shape (n,), vectors to (n, 3), quaternions to (n, 4); booleans
+        scalars stack to shape (n,), vectors to (n, 3), quaternions and the CMG arrays of
+        ``/cmg/state`` (``beta_rad``, ``rate_cmd_rad_s``, ...) to (n, 4); booleans
         are ``bool``, integers ``int64``, numbers ``float64`` (logged ``null`` → NaN).
         Channels whose messages are not JSON appear with no fields. Use
         :func:`mcap_schemas` for the schema of each topic.

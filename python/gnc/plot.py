@@ -14,9 +14,31 @@ from typing import Any, Dict, Optional, Tuple, Union
 
 import numpy as np
 
-__all__ = ["attitude_error_series", "plot_attitude_error"]
+__all__ = ["attitude_error_series", "cmg_series", "plot_attitude_error", "plot_cmg"]
 
 PathLike = Union[str, "os.PathLike[str]"]
+
+
+def _sidecar_info(source: PathLike) -> Dict[str, Any]:
+    """Scenario name and metrics of an MCAP log from the ``summary.json`` beside it.
+
+    A run's ``out_dir`` holds ``summary.json`` beside ``run.mcap``; when it is missing,
+    unreadable or names another log, the scenario is the file name and no metrics.
+    """
+    mcap_path = Path(os.fspath(source))
+    sidecar = mcap_path.with_name("summary.json")
+    summary = None
+    if sidecar.is_file():
+        try:
+            summary = json.loads(sidecar.read_text(encoding="utf-8"))
+        except (OSError, ValueError):
+            summary = None
+    if isinstance(summary, Mapping) and summary.get("mcap_path") is not None:
+        same = Path(summary["mcap_path"]).name == mcap_path.name
+        summary = summary if same else None
+    if isinstance(summary, Mapping):
+        return {"scenario": summary.get("scenario"), "metrics": summary.get("metrics")}
+    return {"scenario": mcap_path.name}
 
 
 def attitude_error_series(
@@ -61,23 +83,7 @@ def attitude_error_series(
                 f"{os.fspath(source)}: no `/truth/state` topic in the MCAP file "
                 f"(topics: {sorted(topics)})"
             )
-        # A run's out_dir holds summary.json beside run.mcap: use its name and metrics.
-        mcap_path = Path(os.fspath(source))
-        sidecar = mcap_path.with_name("summary.json")
-        summary = None
-        if sidecar.is_file():
-            try:
-                summary = json.loads(sidecar.read_text(encoding="utf-8"))
-            except (OSError, ValueError):
-                summary = None
-        if isinstance(summary, Mapping) and summary.get("mcap_path") is not None:
-            same = Path(summary["mcap_path"]).name == mcap_path.name
-            summary = summary if same else None
-        if isinstance(summary, Mapping):
-            info["scenario"] = summary.get("scenario")
-            info["metrics"] = summary.get("metrics")
-        else:
-            info["scenario"] = mcap_path.name
+        info.update(_sidecar_info(source))
     else:
         raise TypeError(
             "source must be a gnc.run() result dict or an MCAP path, "
@@ -186,6 +192,197 @@ def plot_attitude_error(
     ax2.legend(loc="upper right", fontsize="small")
 
     fig.suptitle(title if title is not None else f"True attitude error — {info.get('scenario') or 'run'}")
+    out = Path(os.fspath(png_path))
+    if out.parent and not out.parent.exists():
+        out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=dpi, format="png")
+    return out
+
+
+# --------------------------------------------------------------------------------------
+# CMG cluster (SPEC §2)
+# --------------------------------------------------------------------------------------
+
+# MCAP `/cmg/state` field → run() series key, where they differ.
+_CMG_MCAP_FIELDS = {
+    "beta_rad": "beta_rad",
+    "rate_cmd_rad_s": "gimbal_rate_cmd_rad_s",
+    "h_body_nms": "h_body_nms",
+    "f_rho": "f_rho",
+    "t_s": "t_s",
+}
+_CMG_SERIES = ("t_s", "beta_rad", "gimbal_rate_cmd_rad_s", "h_body_nms", "f_rho")
+
+
+def cmg_series(
+    source: Union[Mapping, PathLike],
+) -> Tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, Dict[str, Any]]:
+    """The CMG cluster's logged state, from a :func:`gnc.run` result or an MCAP log.
+
+    Parameters
+    ----------
+    source : dict or str or os.PathLike
+        A :func:`gnc.run` result of a CMG scenario (``{"summary": ..., "series": ...}``),
+        its ``series`` dict alone, a :func:`gnc.read_mcap` result, or the path of a run's
+        MCAP file (topic ``/cmg/state``: ``t_s``, ``beta_rad``, ``rate_cmd_rad_s``,
+        ``h_body_nms``, ``f_rho``; a ``summary.json`` beside it supplies the scenario name
+        and metrics).
+
+    Returns
+    -------
+    tuple
+        ``(t_s, beta_rad, rate_cmd_rad_s, h_body_nms, f_rho, info)``: time (n,), gimbal
+        angles (n, 4) in rad, held gimbal-rate commands (n, 4) in rad/s, cluster momentum
+        (n, 3) in N·m·s (body axes), the distribution function ``f_ρ`` (n,), and ``info``
+        (``scenario`` name and ``metrics`` when known).
+
+    Raises
+    ------
+    ValueError
+        When the source has no CMG series (e.g. a run with the ideal torque actuator) or
+        the series lengths differ.
+    TypeError
+        When the source is neither a mapping nor a path.
+    """
+    info: Dict[str, Any] = {}
+    if isinstance(source, Mapping):
+        if "/cmg/state" in source:  # a read_mcap() result
+            topic = source["/cmg/state"]
+            series = {_CMG_MCAP_FIELDS[k]: v for k, v in topic.items() if k in _CMG_MCAP_FIELDS}
+        else:
+            series = source.get("series", source)
+            summary = source.get("summary")
+            if isinstance(summary, Mapping):
+                info["scenario"] = summary.get("scenario")
+                info["metrics"] = summary.get("metrics")
+    elif isinstance(source, (str, os.PathLike)):
+        from . import read_mcap
+
+        topics = read_mcap(source)
+        topic = topics.get("/cmg/state")
+        if topic is None:
+            raise ValueError(
+                f"{os.fspath(source)}: no `/cmg/state` topic in the MCAP file (a run "
+                f"without the CMG cluster?; topics: {sorted(topics)})"
+            )
+        series = {_CMG_MCAP_FIELDS[k]: v for k, v in topic.items() if k in _CMG_MCAP_FIELDS}
+        info.update(_sidecar_info(source))
+    else:
+        raise TypeError(
+            "source must be a gnc.run() result dict or an MCAP path, "
+            f"got {type(source).__name__}"
+        )
+    missing = [k for k in _CMG_SERIES if k not in series]
+    if missing:
+        raise ValueError(
+            f"source lacks the CMG series {missing} (was the run made with "
+            '`actuator.kind = "cmg2spe"`?)'
+        )
+    t = np.asarray(series["t_s"], dtype=np.float64)
+    beta = np.asarray(series["beta_rad"], dtype=np.float64).reshape(-1, 4)
+    rate = np.asarray(series["gimbal_rate_cmd_rad_s"], dtype=np.float64).reshape(-1, 4)
+    h = np.asarray(series["h_body_nms"], dtype=np.float64).reshape(-1, 3)
+    f = np.asarray(series["f_rho"], dtype=np.float64).reshape(-1)
+    lengths = {
+        "t_s": len(t),
+        "beta_rad": len(beta),
+        "gimbal_rate_cmd_rad_s": len(rate),
+        "h_body_nms": len(h),
+        "f_rho": len(f),
+    }
+    if len(set(lengths.values())) != 1:
+        raise ValueError(f"CMG series lengths differ: {lengths}")
+    return t, beta, rate, h, f, info
+
+
+def plot_cmg(
+    source: Union[Mapping, PathLike],
+    png_path: PathLike,
+    title: Optional[str] = None,
+    dpi: int = 120,
+) -> Path:
+    """Plot the CMG cluster's state over a run (SPEC §2) and save it as a PNG.
+
+    Four panels against time: the gimbal angles ``β_p`` (deg); the held gimbal-rate
+    commands ``u_p = Sat(β̇^m, Qntr(β̇_0, v_p))`` (rad/s); the cluster momentum ``H``
+    (N·m·s, body axes: components and ``|H|``); and ``|f_ρ(β)|`` of the distribution
+    function on a log scale (0 on the distribution surface). When the summary's CMG
+    metrics are known, ``max |f_ρ|`` and the smallest pair determinant are marked.
+
+    Parameters
+    ----------
+    source : dict or str or os.PathLike
+        A :func:`gnc.run` result dict of a CMG scenario (or its ``series``), or a run's
+        MCAP path (topic ``/cmg/state``).
+    png_path : str or os.PathLike
+        Output file (parent directories are created).
+    title : str, optional
+        Figure title; defaults to the scenario name.
+    dpi : int, optional
+        Resolution (default 120).
+
+    Returns
+    -------
+    pathlib.Path
+        ``png_path``.
+
+    Raises
+    ------
+    ImportError
+        matplotlib is missing (``pip install 'gnc[plot]'``).
+    ValueError
+        The source lacks the CMG series.
+    """
+    try:
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from matplotlib.figure import Figure
+    except ImportError as exc:  # pragma: no cover - depends on the environment
+        raise ImportError("plotting needs matplotlib: pip install 'gnc[plot]'") from exc
+
+    t, beta, rate, h, f, info = cmg_series(source)
+    metrics = info.get("metrics") or {}
+    cmg_metrics = metrics.get("cmg") if isinstance(metrics, Mapping) else None
+
+    fig = Figure(figsize=(9.0, 10.0), constrained_layout=True)
+    FigureCanvasAgg(fig)
+    ax_b, ax_u, ax_h, ax_f = fig.subplots(4, 1, sharex=True)
+    colors = ("tab:blue", "tab:orange", "tab:green", "tab:red")
+
+    for p in range(4):
+        ax_b.plot(t, np.degrees(beta[:, p]), lw=0.8, color=colors[p], label=f"β{p + 1}")
+    ax_b.set_ylabel("gimbal angle (deg)")
+    ax_b.grid(True, alpha=0.3)
+    ax_b.legend(loc="upper right", fontsize="small", ncol=4)
+
+    for p in range(4):
+        ax_u.plot(t, rate[:, p], lw=0.8, color=colors[p], drawstyle="steps-post", label=f"u{p + 1}")
+    ax_u.set_ylabel("gimbal-rate command (rad/s)")
+    ax_u.grid(True, alpha=0.3)
+    ax_u.legend(loc="upper right", fontsize="small", ncol=4)
+
+    for k, (label, color) in enumerate((("H_x", "tab:blue"), ("H_y", "tab:orange"), ("H_z", "tab:green"))):
+        ax_h.plot(t, h[:, k], lw=0.8, color=color, label=label)
+    ax_h.plot(t, np.linalg.norm(h, axis=1), lw=1.0, color="k", label="|H|")
+    ax_h.set_ylabel("cluster momentum (N·m·s)")
+    ax_h.grid(True, alpha=0.3)
+    ax_h.legend(loc="upper right", fontsize="small", ncol=4)
+
+    abs_f = np.abs(f)
+    positive = np.where(abs_f > 0, abs_f, np.nan)
+    ax_f.semilogy(t, positive, lw=0.8, color="tab:purple", label="|f_ρ(β)|")
+    ax_f.set_ylabel("|f_ρ| (distribution function)")
+    ax_f.set_xlabel("time (s)")
+    ax_f.grid(True, which="both", alpha=0.3)
+    if isinstance(cmg_metrics, Mapping):
+        mx = cmg_metrics.get("max_abs_f_rho")
+        if mx is not None and mx > 0:
+            ax_f.axhline(mx, color="0.4", ls=":", lw=0.8, label=f"max |f_ρ|: {mx:.3g}")
+        det = cmg_metrics.get("min_pair_det")
+        if det is not None:
+            ax_f.set_title(f"smallest pair determinant |sin Δβ|: {det:.3g}", fontsize="small", loc="left")
+    ax_f.legend(loc="upper right", fontsize="small")
+
+    fig.suptitle(title if title is not None else f"CMG cluster (2-SPE) — {info.get('scenario') or 'run'}")
     out = Path(os.fspath(png_path))
     if out.parent and not out.parent.exists():
         out.parent.mkdir(parents=True, exist_ok=True)

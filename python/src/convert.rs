@@ -97,6 +97,17 @@ pub fn quat(obj: &Bound<'_, PyAny>, name: &str, finite: Finite) -> PyResult<Quat
     }
 }
 
+/// Four gimbal angles or rates (CMG `p = 1..4` as `[0..4]`) from an array-like of shape `(4,)`.
+pub fn gimbals(obj: &Bound<'_, PyAny>, name: &str, finite: Finite) -> PyResult<[f64; 4]> {
+    let v = read(obj, name, &[4], finite)?;
+    match v.as_slice() {
+        [a, b, c, d] => Ok([*a, *b, *c, *d]),
+        _ => Err(PyValueError::new_err(format!(
+            "argument `{name}`: expected shape (4,)"
+        ))),
+    }
+}
+
 /// A 3×3 matrix from an array-like of shape `(3, 3)` (rows).
 pub fn mat3(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Mat3> {
     let v = read(obj, name, &[3, 3], Finite::Required)?;
@@ -111,6 +122,11 @@ pub fn vec3_out<'py>(py: Python<'py>, v: &Vec3) -> Bound<'py, PyArray1<f64>> {
 /// `ndarray(4)` of a quaternion, scalar first.
 pub fn quat_out<'py>(py: Python<'py>, q: &Quat) -> Bound<'py, PyArray1<f64>> {
     PyArray1::from_slice(py, &[q.w, q.i, q.j, q.k])
+}
+
+/// `ndarray(4)` of four gimbal angles or rates.
+pub fn gimbals_out<'py>(py: Python<'py>, g: &[f64; 4]) -> Bound<'py, PyArray1<f64>> {
+    PyArray1::from_slice(py, g)
 }
 
 /// `ndarray(3, 3)` of a matrix (row-major, `out[i, j] = m[(i, j)]`).

@@ -2,8 +2,9 @@
 //!
 //! The native module `gnc._gnc`: every `gnc_core::attitude` function on numpy float64
 //! arrays (shape-checked; misuse raises `ValueError` naming the argument and the expected
-//! shape), the error filter, the digital attitude law and the flight executive as classes,
-//! and the scenario runner with the GIL released. The pure-Python package `gnc` wraps it
+//! shape), the error filter, the digital attitude law, the flight executive and the 2-SPE
+//! CMG cluster (geometry, explicit law, envelope, command, three-CMG law) as classes, and
+//! the scenario runner with the GIL released. The pure-Python package `gnc` wraps it
 //! (`python/gnc/`).
 //!
 //! Conventions as in `gnc-core`: quaternions scalar first `(λ0, λ1, λ2, λ3)`, Hamilton
@@ -14,6 +15,7 @@ use pyo3::prelude::*;
 
 mod attitude;
 mod classes;
+mod cmg;
 mod convert;
 mod simulate;
 
@@ -43,6 +45,9 @@ fn _gnc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<classes::PyErrorFilter>()?;
     m.add_class::<classes::PyAttitudeLaw>()?;
     m.add_class::<classes::PyFsw>()?;
+    m.add_class::<cmg::PyCmg2Spe>()?;
+    m.add_class::<cmg::PyGimbalRateCommand>()?;
+    m.add_class::<cmg::PyDegradedCmgLaw>()?;
     m.add("STATUS_ATTITUDE_INVALID", FswStatus::ATTITUDE_INVALID)?;
     m.add("STATUS_NAVIGATION_INVALID", FswStatus::NAVIGATION_INVALID)?;
     m.add("STATUS_LAW_INVALID", FswStatus::LAW_INVALID)?;

@@ -122,6 +122,19 @@ fn outputs<'py>(py: Python<'py>, out: &RunOutput) -> PyResult<(String, Bound<'py
     )?;
     d.set_item("eps_f_rad", rows_out(py, flatten(&s.eps_f_rad), 3))?;
     d.set_item("status", PyArray1::from_slice(py, &s.status))?;
+    // CMG series: present only when the scenario flies the CMG cluster.
+    if !s.beta_rad.is_empty() {
+        d.set_item("beta_rad", rows_out(py, flatten(&s.beta_rad), 4))?;
+    }
+    if !s.gimbal_rate_cmd_rad_s.is_empty() {
+        d.set_item(
+            "gimbal_rate_cmd_rad_s",
+            rows_out(py, flatten(&s.gimbal_rate_cmd_rad_s), 4),
+        )?;
+    }
+    if !s.f_rho.is_empty() {
+        d.set_item("f_rho", PyArray1::from_slice(py, &s.f_rho))?;
+    }
     Ok((summary, d))
 }
 
@@ -146,7 +159,10 @@ fn outputs<'py>(py: Python<'py>, out: &RunOutput) -> PyResult<(String, Bound<'py
 ///     dict of numpy arrays, one row per logging instant: ``t_s`` (n,),
 ///     ``att_err_euler312_arcsec`` (n, 3), ``att_err_angle_arcsec`` (n,),
 ///     ``omega_body_rad_s`` (n, 3), ``q_body_eci`` (n, 4), ``h_body_nms`` (n, 3),
-///     ``torque_cmd_body_nm`` (n, 3), ``eps_f_rad`` (n, 3), ``status`` (n,) uint16.
+///     ``torque_cmd_body_nm`` (n, 3), ``eps_f_rad`` (n, 3), ``status`` (n,) uint16; with
+///     the CMG cluster (``actuator.kind = "cmg2spe"``) also ``beta_rad`` (n, 4) the gimbal
+///     angles, ``gimbal_rate_cmd_rad_s`` (n, 4) the held commands and ``f_rho`` (n,) the
+///     distribution function at the last solve (absent otherwise).
 ///
 /// Raises
 /// ------

@@ -111,19 +111,21 @@ impl RigidBody {
         let g = gravity_acceleration(&self.gravity, self.mu_m3_s2, &x.r_eci_m);
         let accel = g + c.transpose() * loads.force_body_n / self.mass_kg;
         let omega = x.omega_body_rad_s;
-        let (m_cmg, beta_dot, rate_dot) = match &self.cmg {
+        let (h_cmg, m_cmg, beta_dot, rate_dot) = match &self.cmg {
             Some(cmg) => {
                 let u = &loads.gimbal_rate_cmd_rad_s;
                 let rates = cmg.rates(&x.beta_rate_rad_s, u);
+                let (h, m) = cmg.momentum_and_torque(&x.beta_rad, &rates);
                 (
-                    cmg.torque_body_nm(&x.beta_rad, &rates),
+                    h,
+                    m,
                     rates,
                     cmg.rate_state_derivative(&x.beta_rate_rad_s, u),
                 )
             }
-            None => (Vec3::zeros(), [0.0; 4], [0.0; 4]),
+            None => (Vec3::zeros(), Vec3::zeros(), [0.0; 4], [0.0; 4]),
         };
-        let big_g = self.inertia_kg_m2 * omega + self.momentum_body_nms(x);
+        let big_g = self.inertia_kg_m2 * omega + x.h_body_nms + h_cmg;
         let mut m_ext = Vec3::zeros();
         if self.gravity_gradient {
             m_ext += crate::env::gravity_gradient_torque(

@@ -5,10 +5,7 @@
 //! Gimbal rate actually achieved: without lag `β̇ = Sat(β̇_hw, u)`; with lag `T_s > 0`,
 //! `β̈ = (Sat(β̇_hw, u) − β̇)/T_s`. A stuck gimbal has `β̇ = 0`; a rotor that is off has
 //! zero momentum (it contributes neither to `H` nor to the torque).
-use gnc_core::cmg::{
-    Cluster2Spe, Gimbals,
-    geometry::{jacobian, momentum},
-};
+use gnc_core::cmg::{Cluster2Spe, Gimbals};
 use gnc_core::{Mat3, Vec3};
 
 /// How a CMG fails.
@@ -88,41 +85,41 @@ impl CmgHardware {
         [0, 1, 2, 3].map(|p| if self.rotor_on(p) { 1.0 } else { 0.0 })
     }
 
+    /// Momentum `H` and torque `M^g = −h_g R A_h(β) β̇` together (body axes), over the
+    /// rotors that spin — one `sin_cos` per gimbal (the integrator's hot path).
+    pub fn momentum_and_torque(&self, beta: &Gimbals, rates: &Gimbals) -> (Vec3, Vec3) {
+        let m = self.mask();
+        let mut h = Vec3::zeros();
+        let mut hdot = Vec3::zeros();
+        for p in 0..4 {
+            let (s, c) = beta[p].sin_cos();
+            let w = rates[p] * m[p];
+            if p < 2 {
+                // h_p = (c, s, 0), ∂h_p/∂β_p = (−s, c, 0)
+                h += Vec3::new(c, s, 0.0) * m[p];
+                hdot += Vec3::new(-s, c, 0.0) * w;
+            } else {
+                // h_p = (c, 0, −s), ∂h_p/∂β_p = (−s, 0, −c)
+                h += Vec3::new(c, 0.0, -s) * m[p];
+                hdot += Vec3::new(-s, 0.0, -c) * w;
+            }
+        }
+        let hg = self.cluster.h_g_nms();
+        (self.r() * h * hg, -(self.r() * hdot) * hg)
+    }
+
     /// Rotor momentum `H = h_g R Σ_p on h_p(β)` (N·m·s, body axes).
     pub fn momentum_body_nms(&self, beta: &Gimbals) -> Vec3 {
-        let m = self.mask();
-        let h: Vec3 = if m == [1.0; 4] {
-            momentum(beta)
-        } else {
-            (0..4).map(|p| single(beta[p], p) * m[p]).sum()
-        };
-        self.r() * h * self.cluster.h_g_nms()
+        self.momentum_and_torque(beta, &[0.0; 4]).0
     }
 
     /// Torque on the body `M^g = −h_g R A_h(β) β̇` over the rotors that spin (N·m).
     pub fn torque_body_nm(&self, beta: &Gimbals, rates: &Gimbals) -> Vec3 {
-        let m = self.mask();
-        let masked = [
-            rates[0] * m[0],
-            rates[1] * m[1],
-            rates[2] * m[2],
-            rates[3] * m[3],
-        ];
-        -(self.r() * (jacobian(beta) * nalgebra::Vector4::from(masked))) * self.cluster.h_g_nms()
+        self.momentum_and_torque(beta, rates).1
     }
 
     fn r(&self) -> Mat3 {
         self.cluster.r_body_cluster()
-    }
-}
-
-/// `h_p(β_p)` of CMG `p` alone (cluster axes).
-fn single(b: f64, p: usize) -> Vec3 {
-    let (s, c) = b.sin_cos();
-    if p < 2 {
-        Vec3::new(c, s, 0.0)
-    } else {
-        Vec3::new(c, 0.0, -s)
     }
 }
 
@@ -152,6 +149,19 @@ mod tests {
             stuck.limited_command(&[2.0, 0.5, -3.0, 0.1]),
             [1.0, 0.0, -1.0, 0.1]
         );
+    }
+
+    #[test]
+    fn hot_path_matches_the_flight_geometry() {
+        // The simulator's inlined h(β), A_h(β) β̇ agree with gnc-core's SPEC §2 geometry.
+        use gnc_core::cmg::geometry::{jacobian, momentum};
+        let h = hw(None);
+        let beta = [0.3, 2.0, -0.5, 1.1];
+        let rates = [0.1, -0.2, 0.05, 0.3];
+        let (hm, m) = h.momentum_and_torque(&beta, &rates);
+        assert!((hm - momentum(&beta) * 25.0).norm() < 1e-12);
+        let a = jacobian(&beta) * nalgebra::Vector4::from(rates);
+        assert!((m + a * 25.0).norm() < 1e-12);
     }
 
     #[test]

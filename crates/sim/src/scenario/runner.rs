@@ -6,7 +6,7 @@
 //! RK4 integrator covers with whole steps: every control instant is a step boundary.
 use super::metrics::ErrorStats;
 use super::schema::{Actuator, CmgConfig, GravityModel, Scenario};
-use super::topics::{ActuatorMsg, Channels, CmgMsg, FswMsg, SensorMsg, TruthMsg, register_cmg};
+use super::topics::{ActuatorMsg, AttErrMsg, Channels, CmgMsg, FswMsg, SensorMsg, TruthMsg};
 use super::validate::inertia_matrix;
 use crate::SimError;
 use crate::dynamics::{Loads, RigidBody, RigidState, rk4_step};
@@ -362,13 +362,12 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
                 source: e,
             })?;
             let mut log = McapLog::create(&dir.join("run.mcap"))?;
-            let ch = Channels::register(&mut log)?;
-            let cmg_ch = if cmg_hw.is_some() {
-                Some(register_cmg(&mut log)?)
-            } else {
-                None
-            };
-            Some((log, ch, cmg_ch))
+            let ch = Channels::register(
+                &mut log,
+                s.simulation.log_topics.as_deref(),
+                cmg_hw.is_some(),
+            )?;
+            Some((log, ch))
         }
         None => None,
     };
@@ -500,62 +499,81 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
         };
 
         if frame % log_every == 0 {
-            if let Some((log, ch, cmg_ch)) = log.as_mut() {
+            if let Some((log, ch)) = log.as_mut() {
                 let ts = epoch_ns + (t * 1e9).round() as u64;
-                log.write(
-                    ch.truth,
-                    ts,
-                    &TruthMsg {
-                        t_s: t,
-                        r_eci_m: arr3(&x.r_eci_m),
-                        v_eci_m_s: arr3(&x.v_eci_m_s),
-                        q_body_eci: arr4(&x.q_body_eci),
-                        omega_body_rad_s: arr3(&x.omega_body_rad_s),
-                        h_body_nms: arr3(&h_total),
-                        att_err_euler312_arcsec: axes,
-                        att_err_angle_arcsec: angle,
-                    },
-                )?;
-                log.write(
-                    ch.sensor,
-                    ts,
-                    &SensorMsg {
-                        t_s: t,
-                        q_body_eci: arr4(&packet.q_body_eci),
-                        omega_body_rad_s: arr3(&packet.omega_body_rad_s),
-                        r_eci_m: arr3(&packet.r_eci_m),
-                        v_eci_m_s: arr3(&packet.v_eci_m_s),
-                        h_body_nms: arr3(&packet.h_body_nms),
-                    },
-                )?;
-                log.write(
-                    ch.fsw,
-                    ts,
-                    &FswMsg {
-                        t_s: t,
-                        frame: tm.frame,
-                        control_frame: tm.control_frame,
-                        q_err: arr4(&tm.q_err),
-                        delta_phi_rad: arr3(&tm.delta_phi_rad),
-                        delta_omega_rad_s: arr3(&tm.delta_omega_rad_s),
-                        eps_f_rad: arr3(&tm.eps_f_rad),
-                        m_tilde_rad_s2: arr3(&tm.m_tilde_rad_s2),
-                        torque_required_body_nm: arr3(&tm.torque_required_body_nm),
-                        status: tm.status.0,
-                    },
-                )?;
-                log.write(
-                    ch.actuator,
-                    ts,
-                    &ActuatorMsg {
-                        t_s: t,
-                        torque_cmd_body_nm: arr3(&torque),
-                        h_body_nms: arr3(&h_total),
-                        limited: tm.status.has(gnc_core::fsw::FswStatus::ACTUATOR_LIMITED),
-                    },
-                )?;
-                if let (Some(cc), Some(m)) = (cmg_ch, &cmg_msg) {
-                    log.write(*cc, ts, m)?;
+                if let Some(c) = ch.truth {
+                    log.write(
+                        c,
+                        ts,
+                        &TruthMsg {
+                            t_s: t,
+                            r_eci_m: arr3(&x.r_eci_m),
+                            v_eci_m_s: arr3(&x.v_eci_m_s),
+                            q_body_eci: arr4(&x.q_body_eci),
+                            omega_body_rad_s: arr3(&x.omega_body_rad_s),
+                            h_body_nms: arr3(&h_total),
+                            att_err_euler312_arcsec: axes,
+                            att_err_angle_arcsec: angle,
+                        },
+                    )?;
+                }
+                if let Some(c) = ch.sensor {
+                    log.write(
+                        c,
+                        ts,
+                        &SensorMsg {
+                            t_s: t,
+                            q_body_eci: arr4(&packet.q_body_eci),
+                            omega_body_rad_s: arr3(&packet.omega_body_rad_s),
+                            r_eci_m: arr3(&packet.r_eci_m),
+                            v_eci_m_s: arr3(&packet.v_eci_m_s),
+                            h_body_nms: arr3(&packet.h_body_nms),
+                        },
+                    )?;
+                }
+                if let Some(c) = ch.fsw {
+                    log.write(
+                        c,
+                        ts,
+                        &FswMsg {
+                            t_s: t,
+                            frame: tm.frame,
+                            control_frame: tm.control_frame,
+                            q_err: arr4(&tm.q_err),
+                            delta_phi_rad: arr3(&tm.delta_phi_rad),
+                            delta_omega_rad_s: arr3(&tm.delta_omega_rad_s),
+                            eps_f_rad: arr3(&tm.eps_f_rad),
+                            m_tilde_rad_s2: arr3(&tm.m_tilde_rad_s2),
+                            torque_required_body_nm: arr3(&tm.torque_required_body_nm),
+                            status: tm.status.0,
+                        },
+                    )?;
+                }
+                if let Some(c) = ch.actuator {
+                    log.write(
+                        c,
+                        ts,
+                        &ActuatorMsg {
+                            t_s: t,
+                            torque_cmd_body_nm: arr3(&torque),
+                            h_body_nms: arr3(&h_total),
+                            limited: tm.status.has(gnc_core::fsw::FswStatus::ACTUATOR_LIMITED),
+                        },
+                    )?;
+                }
+                if let (Some(c), Some(m)) = (ch.cmg, &cmg_msg) {
+                    log.write(c, ts, m)?;
+                }
+                if let Some(c) = ch.attitude_error {
+                    log.write(
+                        c,
+                        ts,
+                        &AttErrMsg {
+                            t_s: t,
+                            att_err_euler312_arcsec: axes,
+                            att_err_angle_arcsec: angle,
+                        },
+                    )?;
                 }
             }
             if opts.record_series {
@@ -608,7 +626,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
     }
 
     let (messages, mcap_path) = match log {
-        Some((log, _, _)) => {
+        Some((log, _)) => {
             let path = log.path().display().to_string();
             (log.finish()?, Some(path))
         }

@@ -78,6 +78,9 @@ pub struct Simulation {
     /// Random seed of the sensor noise (the CLI's `--seed` overrides it).
     #[serde(default)]
     pub seed: u64,
+    /// MCAP topics to log (default: all of them; see `topics::ALL_TOPICS`).
+    #[serde(default)]
+    pub log_topics: Option<Vec<String>>,
 }
 
 fn default_dt() -> f64 {

@@ -82,97 +82,142 @@ pub struct CmgMsg {
     pub failed_fsw: u8,
 }
 
-/// Registers `/cmg/state`.
-pub fn register_cmg(log: &mut McapLog) -> Result<ChannelId, LogError> {
-    use FieldKind::{Array, Integer, Scalar, Vec3};
-    let schema = json_schema_for_f64_fields(
-        "gnc.CmgState",
-        &[
-            ("t_s", Scalar),
-            ("beta_rad", Array(4)),
-            ("rate_cmd_rad_s", Array(4)),
-            ("rate_actual_rad_s", Array(4)),
-            ("v_rad_s", Array(4)),
-            ("h_body_nms", Vec3),
-            ("f_rho", Scalar),
-            ("det_pair12", Scalar),
-            ("det_pair34", Scalar),
-            ("det_system", Scalar),
-            ("envelope_ratio", Scalar),
-            ("health", Integer),
-            ("failed_hw", Integer),
-            ("failed_fsw", Integer),
-        ],
-    );
-    log.add_channel("/cmg/state", "gnc.CmgState", &schema)
+/// `/truth/attitude_error`: the true attitude error alone (the peer benchmark's log).
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct AttErrMsg {
+    pub t_s: f64,
+    /// 3-1-2 angles (roll, yaw, pitch) of the error, arcsec.
+    pub att_err_euler312_arcsec: [f64; 3],
+    /// Error angle, arcsec.
+    pub att_err_angle_arcsec: f64,
 }
 
-/// The channel ids of a run.
-#[derive(Clone, Copy, Debug)]
+/// Every topic a run can log.
+pub const ALL_TOPICS: [&str; 6] = [
+    "/truth/state",
+    "/truth/attitude_error",
+    "/sensor/packet",
+    "/fsw/telemetry",
+    "/actuator/state",
+    "/cmg/state",
+];
+
+/// The channel ids of a run (`None`: topic not logged).
+#[derive(Clone, Copy, Debug, Default)]
 pub struct Channels {
-    pub truth: ChannelId,
-    pub sensor: ChannelId,
-    pub fsw: ChannelId,
-    pub actuator: ChannelId,
+    pub truth: Option<ChannelId>,
+    pub attitude_error: Option<ChannelId>,
+    pub sensor: Option<ChannelId>,
+    pub fsw: Option<ChannelId>,
+    pub actuator: Option<ChannelId>,
+    pub cmg: Option<ChannelId>,
 }
 
 impl Channels {
-    /// Registers the four channels with their schemas.
-    pub fn register(log: &mut McapLog) -> Result<Self, LogError> {
-        use FieldKind::{Bool, Integer, Quat, Scalar, Vec3};
-        let truth = json_schema_for_f64_fields(
-            "gnc.TruthState",
-            &[
-                ("t_s", Scalar),
-                ("r_eci_m", Vec3),
-                ("v_eci_m_s", Vec3),
-                ("q_body_eci", Quat),
-                ("omega_body_rad_s", Vec3),
-                ("h_body_nms", Vec3),
-                ("att_err_euler312_arcsec", Vec3),
-                ("att_err_angle_arcsec", Scalar),
-            ],
-        );
-        let sensor = json_schema_for_f64_fields(
-            "gnc.SensorPacket",
-            &[
-                ("t_s", Scalar),
-                ("q_body_eci", Quat),
-                ("omega_body_rad_s", Vec3),
-                ("r_eci_m", Vec3),
-                ("v_eci_m_s", Vec3),
-                ("h_body_nms", Vec3),
-            ],
-        );
-        let fsw = json_schema_for_f64_fields(
-            "gnc.FswTelemetry",
-            &[
-                ("t_s", Scalar),
-                ("frame", Integer),
-                ("control_frame", Bool),
-                ("q_err", Quat),
-                ("delta_phi_rad", Vec3),
-                ("delta_omega_rad_s", Vec3),
-                ("eps_f_rad", Vec3),
-                ("m_tilde_rad_s2", Vec3),
-                ("torque_required_body_nm", Vec3),
-                ("status", Integer),
-            ],
-        );
-        let actuator = json_schema_for_f64_fields(
-            "gnc.ActuatorState",
-            &[
-                ("t_s", Scalar),
-                ("torque_cmd_body_nm", Vec3),
-                ("h_body_nms", Vec3),
-                ("limited", Bool),
-            ],
-        );
-        Ok(Self {
-            truth: log.add_channel("/truth/state", "gnc.TruthState", &truth)?,
-            sensor: log.add_channel("/sensor/packet", "gnc.SensorPacket", &sensor)?,
-            fsw: log.add_channel("/fsw/telemetry", "gnc.FswTelemetry", &fsw)?,
-            actuator: log.add_channel("/actuator/state", "gnc.ActuatorState", &actuator)?,
-        })
+    /// Registers the requested topics (all of [`ALL_TOPICS`] when `topics` is `None`;
+    /// `/cmg/state` only with CMGs) with their schemas.
+    pub fn register(
+        log: &mut McapLog,
+        topics: Option<&[String]>,
+        has_cmg: bool,
+    ) -> Result<Self, LogError> {
+        use FieldKind::{Array, Bool, Integer, Quat, Scalar, Vec3};
+        let want = |t: &str| topics.is_none_or(|l| l.iter().any(|x| x == t));
+        let mut ch = Channels::default();
+        if want("/truth/state") {
+            let schema = json_schema_for_f64_fields(
+                "gnc.TruthState",
+                &[
+                    ("t_s", Scalar),
+                    ("r_eci_m", Vec3),
+                    ("v_eci_m_s", Vec3),
+                    ("q_body_eci", Quat),
+                    ("omega_body_rad_s", Vec3),
+                    ("h_body_nms", Vec3),
+                    ("att_err_euler312_arcsec", Vec3),
+                    ("att_err_angle_arcsec", Scalar),
+                ],
+            );
+            ch.truth = Some(log.add_channel("/truth/state", "gnc.TruthState", &schema)?);
+        }
+        if want("/truth/attitude_error") {
+            let schema = json_schema_for_f64_fields(
+                "gnc.AttitudeError",
+                &[
+                    ("t_s", Scalar),
+                    ("att_err_euler312_arcsec", Vec3),
+                    ("att_err_angle_arcsec", Scalar),
+                ],
+            );
+            ch.attitude_error =
+                Some(log.add_channel("/truth/attitude_error", "gnc.AttitudeError", &schema)?);
+        }
+        if want("/sensor/packet") {
+            let schema = json_schema_for_f64_fields(
+                "gnc.SensorPacket",
+                &[
+                    ("t_s", Scalar),
+                    ("q_body_eci", Quat),
+                    ("omega_body_rad_s", Vec3),
+                    ("r_eci_m", Vec3),
+                    ("v_eci_m_s", Vec3),
+                    ("h_body_nms", Vec3),
+                ],
+            );
+            ch.sensor = Some(log.add_channel("/sensor/packet", "gnc.SensorPacket", &schema)?);
+        }
+        if want("/fsw/telemetry") {
+            let schema = json_schema_for_f64_fields(
+                "gnc.FswTelemetry",
+                &[
+                    ("t_s", Scalar),
+                    ("frame", Integer),
+                    ("control_frame", Bool),
+                    ("q_err", Quat),
+                    ("delta_phi_rad", Vec3),
+                    ("delta_omega_rad_s", Vec3),
+                    ("eps_f_rad", Vec3),
+                    ("m_tilde_rad_s2", Vec3),
+                    ("torque_required_body_nm", Vec3),
+                    ("status", Integer),
+                ],
+            );
+            ch.fsw = Some(log.add_channel("/fsw/telemetry", "gnc.FswTelemetry", &schema)?);
+        }
+        if want("/actuator/state") {
+            let schema = json_schema_for_f64_fields(
+                "gnc.ActuatorState",
+                &[
+                    ("t_s", Scalar),
+                    ("torque_cmd_body_nm", Vec3),
+                    ("h_body_nms", Vec3),
+                    ("limited", Bool),
+                ],
+            );
+            ch.actuator = Some(log.add_channel("/actuator/state", "gnc.ActuatorState", &schema)?);
+        }
+        if has_cmg && want("/cmg/state") {
+            let schema = json_schema_for_f64_fields(
+                "gnc.CmgState",
+                &[
+                    ("t_s", Scalar),
+                    ("beta_rad", Array(4)),
+                    ("rate_cmd_rad_s", Array(4)),
+                    ("rate_actual_rad_s", Array(4)),
+                    ("v_rad_s", Array(4)),
+                    ("h_body_nms", Vec3),
+                    ("f_rho", Scalar),
+                    ("det_pair12", Scalar),
+                    ("det_pair34", Scalar),
+                    ("det_system", Scalar),
+                    ("envelope_ratio", Scalar),
+                    ("health", Integer),
+                    ("failed_hw", Integer),
+                    ("failed_fsw", Integer),
+                ],
+            );
+            ch.cmg = Some(log.add_channel("/cmg/state", "gnc.CmgState", &schema)?);
+        }
+        Ok(ch)
     }
 }
