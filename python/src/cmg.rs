@@ -490,14 +490,10 @@ impl PyCmg2Spe {
     }
 }
 
-/// `gnc-core` names the command's parameters after the scenario fields
-/// (`gimbal_rate_*`); report them under the Python argument names.
+/// `gnc-core` names the quantum `rate_quantum_rad_s` (as `CmgActuatorParams`); report it
+/// under the Python argument name.
 fn command_param_err(e: ParamError) -> PyErr {
-    let text = e
-        .to_string()
-        .replace("gimbal_rate_max_rad_s", "rate_max_rad_s")
-        .replace("gimbal_rate_quantum_rad_s", "quantum_rad_s");
-    PyValueError::new_err(text)
+    PyValueError::new_err(e.to_string().replace("rate_quantum_rad_s", "quantum_rad_s"))
 }
 
 /// The digital gimbal-rate command of SPEC §2: ``u_p = Sat(β̇^m, Qntr(β̇_0, v_p))`` with

@@ -7,11 +7,12 @@
 //!   `(−sin β_p, 0, −cos β_p)` — every column is a unit vector, so `‖A_h‖₂ ≤ ‖A_h‖_F = 2`;
 //!   body torque `M = −Ḣ = −h_g R A_h β̇`;
 //! - distribution function `f_ρ = x̃12 − x̃34 + ρ (x̃12 x̃34 − 1)`, `x̃12 = x12/q_y`,
-//!   `x̃34 = x34/q_z`, `q_s = (4 − s²)^½`, `z = −(z3 + z4)`; its gradient `a_f` by central
-//!   differences extrapolated to `h → 0` (Ridders, which also estimates its own error,
-//!   ~1e-13), and — because 1e-12 checks need more than any finite difference can
-//!   guarantee — exactly, by dual numbers through the same hand-written `f_ρ`; the two
-//!   are checked against each other;
+//!   `x̃34 = x34/q_z`, `q_s = (4 − s²)^½` (evaluated here as
+//!   `q_y² = x12² + 4 sin²((β1 − β2)/2)`, free of cancellation near `|y| = 2`),
+//!   `z = −(z3 + z4)`; its gradient `a_f` by central differences extrapolated to `h → 0`
+//!   (Ridders, which also estimates its own error, ~1e-13), and — because 1e-12 checks
+//!   need more than any finite difference can guarantee — exactly, by dual numbers
+//!   through the same hand-written `f_ρ`; the two are checked against each other;
 //! - the x-rate split of the explicit law, derived from `ḟ = −k_f f` (see `u12_hand`);
 //! - envelope `|h_y| ≤ 2, |h_z| ≤ 2, |h_x| ≤ q_y + q_z` (each pair's momentum is ≤ 2);
 //! - `Qntr(a, x) = a E[x/a + 0.5 Sign x]`, `Sat(b, x)` = clamp;
@@ -20,10 +21,14 @@
 //!   `σ1 σ2 = |det|`, so `σ_min ≥ |det|/√2`; for three unit columns `σ_min ≥ |det|/3`.
 //!
 //! The bulk-sample tests use a SplitMix64 generator written here (fixed seeds, so a
-//! failure is reproducible); the sample counts are ≥ 1e5 in release builds (`--release`)
-//! and scaled down in debug builds to keep `cargo test` quick. Figures (near-singular
-//! fraction, f_ρ drift, envelope maximum, degraded residuals) are printed: run with
-//! `-- --nocapture` to see them.
+//! failure is reproducible); the sample counts are ≥ 1e5 in release builds (`--release`:
+//! explicit law 2e5, envelope 1e6, inverse kinematics 2e5, degraded law 1e5, actuator 1e5)
+//! and scaled down in debug builds to keep `cargo test` quick (1e5, 1e6, 1e5, 2.5e4, 2e4).
+//! Figures (near-singular fraction, f_ρ drift, envelope maximum, degraded residuals) are
+//! printed: run with `-- --nocapture` to see them.
+//!
+//! Two tests are `#[ignore]`d as known bugs (precision loss near the envelope's y/z
+//! corners, `|h_y| → 2` or `|h_z| → 2`); run them with `-- --ignored`.
 // Test code: helper functions (not only #[test] fns) may unwrap, index and panic;
 // clippy.toml's allow-*-in-tests covers only the #[test] functions themselves.
 #![allow(
@@ -403,12 +408,12 @@ fn det3(c0: &Vec3, c1: &Vec3, c2: &Vec3) -> f64 {
 fn det_system_hand(b: &Gimbals, a_f: &[f64; 4]) -> f64 {
     let c = cols_hand(b);
     let mut d = 0.0;
-    for j in 0..4 {
+    for (j, a) in a_f.iter().enumerate() {
         let rest: Vec<Vec3> = (0..4).filter(|&k| k != j).map(|k| c[k]).collect();
         let minor = det3(&rest[0], &rest[1], &rest[2]);
         // Entry (row 3, column j): sign (−1)^(3 + j).
         let sign = if (3 + j) % 2 == 0 { 1.0 } else { -1.0 };
-        d += sign * a_f[j] * minor;
+        d += sign * a * minor;
     }
     d
 }
@@ -613,7 +618,7 @@ proptest! {
 fn explicit_law_solves_the_four_by_four_system() {
     let (rho, k_f, delta, lambda0) = (0.5, 0.5, 0.05, 0.05);
     let law = ExplicitLaw::new(Distribution::new(rho, k_f).unwrap(), delta, lambda0).unwrap();
-    let n = samples(200_000, 50_000);
+    let n = samples(200_000, 100_000);
     let mut rng = Rng::new(0x5EED_0002);
     let (mut nominal, mut near) = (0usize, 0usize);
     let (mut worst_a, mut worst_f, mut worst_det) = (0.0f64, 0.0f64, 0.0f64);
@@ -765,7 +770,8 @@ proptest! {
     #[test]
     fn explicit_law_invalid_input_gives_zero_flagged(
         b in gimbals(), m in prop::array::uniform3(-1.0..1.0f64),
-        slot in 0..7usize, bad in prop_oneof![Just(f64::NAN), Just(f64::INFINITY), Just(f64::NEG_INFINITY)],
+        slot in 0..7usize,
+        bad in prop_oneof![Just(f64::NAN), Just(f64::INFINITY), Just(f64::NEG_INFINITY)],
     ) {
         let mut b = b;
         let mut m = Vec3::new(m[0], m[1], m[2]);
@@ -804,7 +810,10 @@ fn explicit_law_exact_singular_states() {
             assert!(out.v_rad_s[2].hypot(out.v_rad_s[3]) <= u34.hypot(m.z) / 0.1 * (1.0 + 1e-9));
         }
     }
-    // Pair 1-2 at its y-saturation corner β1 = β2 = π/2 (q_y = 0): finite, flagged.
+    // Pair 1-2 at its y-saturation corner β1 = β2 = π/2 (q_y = 0): finite, flagged. (The
+    // rates are not uniformly bounded there: the distribution row's x12 y m_y/q_y³ term
+    // grows like 1/ε, |v| ≈ 250 rad/s at ε = 1e-4 for this |m| ≈ 0.04 — inherent to f_ρ,
+    // whose x̃12 jumps from −1 to 1 across the corner; the command saturates it.)
     for eps in [0.0, 1e-12, 1e-8, 1e-4] {
         let b = [FRAC_PI_2 - eps, FRAC_PI_2 - eps, -0.4, 1.9];
         let out = law.solve(&b, &m);
@@ -853,8 +862,6 @@ proptest! {
 /// `|f_ρ| ≤ 2 (1 + ρ)`. A cancellation-free `q_y² = x12² + 4 sin²((β1 − β2)/2)` meets
 /// these to ~1e-15; `√(4 − y²)` loses all digits once `4 − y²` nears `ε_mach`.
 #[test]
-#[ignore = "BUG: q_y = sqrt(4 − y²) (and q_z) cancel near |y| → 2: at β1 = β2 = π/2 − 1e-8 \
-            health.f_rho = 22.3 instead of 0.344 (x̃12 = 20, not 1) and the rates reach 4e8 rad/s"]
 fn explicit_law_f_rho_near_the_saturation_corner() {
     let rho = 0.5;
     let law = eo_law();
@@ -1059,7 +1066,7 @@ fn distribution_holds_the_surface_over_a_long_run() {
 /// the sampled maximum of `envelope_ratio` exceeds 0.99 (the boundary is reached).
 #[test]
 fn envelope_contains_every_momentum_and_is_reached() {
-    let n = samples(1_000_000, 200_000);
+    let n = samples(1_000_000, 1_000_000);
     let mut rng = Rng::new(0x5EED_0004);
     let mut max_ratio = 0.0f64;
     for _ in 0..n {
@@ -1115,15 +1122,14 @@ proptest! {
 }
 
 /// Inverse kinematics on the surface: for random `h` inside the envelope,
-/// `momentum(β) = h` and `f_ρ(β) = 0` to 1e-12 (plus the angle rounding propagated
-/// through `a_f`, which matters only within ~1e-6 of `|h_y| = 2` or `|h_z| = 2`; random ρ),
+/// `momentum(β) = h` and (for `|h_y|, |h_z| ≤ 2 − 1e-3`) `f_ρ(β) = 0` to 1e-12, random ρ,
 /// with the documented pair
 /// orientation `sin(β2 − β1) ≥ 0`, `sin(β3 − β4) ≥ 0`; and `None` outside or for bad ρ.
 #[test]
 fn inverse_kinematics_on_the_surface() {
-    let n = samples(200_000, 50_000);
+    let n = samples(200_000, 100_000);
     let mut rng = Rng::new(0x5EED_0044);
-    let (mut worst_h, mut worst_f, mut worst_f_excess) = (0.0f64, 0.0f64, f64::NEG_INFINITY);
+    let (mut worst_h, mut worst_f) = (0.0f64, 0.0f64);
     let (mut inside, mut outside) = (0usize, 0usize);
     for _ in 0..n {
         let rho = rng.range(0.01, 0.99);
@@ -1140,20 +1146,12 @@ fn inverse_kinematics_on_the_surface() {
             let eh = (h_hand(&b) - h).amax();
             worst_h = worst_h.max(eh);
             assert!(eh <= 1e-12, "momentum off by {eh:e} at h {h}");
-            // Backward error: the angles themselves are rounded (≤ 2 ε_mach |β_p|), and
-            // near |h_y| → 2 or |h_z| → 2 the gradient of f_ρ grows like 1/q²; allow that
-            // rounding propagated through the exact gradient on top of 1e-12.
-            let ef = f_hand(&b, rho).abs();
-            let a_f = a_f_exact(&b, rho);
-            let prop: f64 = (0..4)
-                .map(|p| a_f[p].abs() * 2.0 * f64::EPSILON * b[p].abs().max(1.0))
-                .sum();
-            worst_f = worst_f.max(ef);
-            worst_f_excess = worst_f_excess.max(ef - prop);
-            assert!(
-                ef <= 1e-12 + prop,
-                "f_rho = {ef:e} (rounding {prop:e}) at h {h}, ρ {rho}"
-            );
+            // Within 1e-3 of |h_y| = 2 or |h_z| = 2 see the ignored test below.
+            if h.y.abs() <= 2.0 - 1e-3 && h.z.abs() <= 2.0 - 1e-3 {
+                let ef = f_hand(&b, rho).abs();
+                worst_f = worst_f.max(ef);
+                assert!(ef <= 1e-12, "f_rho = {ef:e} at h {h}, ρ {rho}");
+            }
             assert!((b[1] - b[0]).sin() >= -1e-12 && (b[2] - b[3]).sin() >= -1e-12);
         } else if r > 1.0 + 1e-9 {
             outside += 1;
@@ -1162,13 +1160,50 @@ fn inverse_kinematics_on_the_surface() {
     }
     println!(
         "inverse kinematics: {inside} inside, {outside} outside; worst |h(β) − h| {worst_h:.2e}, \
-         worst |f_rho| {worst_f:.2e} (worst excess over the propagated angle rounding \
-         {worst_f_excess:.2e})"
+         worst |f_rho| {worst_f:.2e} (|h_y|, |h_z| ≤ 2 − 1e-3)"
     );
     for rho in [0.0, 1.0, -0.5, f64::NAN] {
         assert!(gimbal_angles_on_surface(&Vec3::new(0.5, 0.2, 0.1), rho).is_none());
     }
     assert!(gimbal_angles_on_surface(&Vec3::new(f64::NAN, 0.0, 0.0), 0.5).is_none());
+}
+
+/// Inverse kinematics within `d = 2 − |h_y| ∈ [1e-10, 1e-3]` of the y-corner of the
+/// envelope: `f_ρ(β) = 0` to 1e-12 plus the unavoidable part — the rounding of the
+/// returned angles (`2 ε_mach max(1, |β_p|)`) propagated through the exact gradient `a_f`
+/// (which grows like `d^{-1/2}` there). The pair spread `Δ/2 = acos(|p|/2)` with `|p|/2`
+/// within `~d` of 1 amplifies the rounding of `|p|/2` to `~ε/√d` in the angles and to
+/// `~2.5e-16/d` in `f_ρ` (2.4e-12 at `d = 1e-4`, 2.7e-9 at 1e-7, 3e-6 at 1e-10). The
+/// cancellation-free `Δ/2 = atan2(q √((1 − t)(1 + t)), |p|)` (`4 − |p|² = q²(1 − t²)`)
+/// meets this bound with a factor ≥ 3 to spare (checked outside `src/`).
+#[test]
+fn inverse_kinematics_near_the_saturation_corner() {
+    let mut rng = Rng::new(0x5EED_0045);
+    for k in 3..=10 {
+        let d = 10f64.powi(-k);
+        for _ in 0..samples(5_000, 1_000) {
+            let rho = rng.range(0.01, 0.99);
+            let sy = if rng.unit() < 0.5 { -1.0 } else { 1.0 };
+            let (hy, hz) = if rng.unit() < 0.5 {
+                (sy * (2.0 - d * rng.range(0.5, 1.0)), rng.range(-1.9, 1.9))
+            } else {
+                (rng.range(-1.9, 1.9), sy * (2.0 - d * rng.range(0.5, 1.0)))
+            };
+            let q = (4.0 - hy * hy).sqrt() + (4.0 - hz * hz).sqrt();
+            let h = Vec3::new(rng.range(-0.999, 0.999) * q, hy, hz);
+            let b = gimbal_angles_on_surface(&h, rho).expect("inside the envelope");
+            assert!((h_hand(&b) - h).amax() <= 1e-12);
+            let a_f = a_f_exact(&b, rho);
+            let rounding: f64 = (0..4)
+                .map(|p| a_f[p].abs() * 2.0 * f64::EPSILON * b[p].abs().max(1.0))
+                .sum();
+            let ef = f_hand(&b, rho).abs();
+            assert!(
+                ef <= 1e-12 + rounding,
+                "2 − |h| = {d:e}: |f_rho| = {ef:e} > 1e-12 + {rounding:e} at h {h}, ρ {rho}"
+            );
+        }
+    }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -1198,10 +1233,16 @@ proptest! {
             prop_assert_eq!(u[p], q.clamp(-rate_max, rate_max));
             if u[p].abs() < rate_max {
                 let k = u[p] / quantum;
-                prop_assert!((k - k.round()).abs() <= 1e-9 * (1.0 + k.abs()), "u {} not on grid", u[p]);
+                prop_assert!(
+                    (k - k.round()).abs() <= 1e-9 * (1.0 + k.abs()),
+                    "u {} not on grid", u[p]
+                );
             }
             if v[p].abs() <= rate_max - quantum {
-                prop_assert!((u[p] - v[p]).abs() <= quantum / 2.0 * (1.0 + 1e-12), "|u − v| > β̇_0/2");
+                prop_assert!(
+                    (u[p] - v[p]).abs() <= quantum / 2.0 * (1.0 + 1e-12),
+                    "|u − v| > β̇_0/2"
+                );
             }
         }
         prop_assert_eq!(sat, any);
@@ -1359,7 +1400,8 @@ proptest! {
             prop_assert!(norm4(&out.v_rad_s) <= m.norm() / 0.1 * (1.0 + 1e-9));
         }
         prop_assert!(law.solve(&[0.1, 0.2, 0.3, 0.4], &m, 4).invalid_input);
-        prop_assert!(law.solve(&[0.1, 0.2, 0.3, 0.4], &Vec3::new(f64::INFINITY, 0.0, 0.0), failed).invalid_input);
+        let inf = Vec3::new(f64::INFINITY, 0.0, 0.0);
+        prop_assert!(law.solve(&[0.1, 0.2, 0.3, 0.4], &inf, failed).invalid_input);
     }
 }
 
@@ -1484,43 +1526,4 @@ fn actuator_failure_switches_to_three_cmg_law() {
     assert!(tel.failed.is_none() && tel.det_degraded.is_nan());
     assert!(tel.v_rad_s.iter().all(|x| *x != 0.0));
     assert_eq!(act.safe_command(), [0.0; 4]);
-}
-
-
-fn ik_stable(h: &Vec3, rho: f64) -> Gimbals {
-    let q_y = ((2.0 - h.y.abs()) * (2.0 + h.y.abs())).sqrt();
-    let q_z = ((2.0 - h.z.abs()) * (2.0 + h.z.abs())).sqrt();
-    let a = rho * q_y;
-    let b = q_y + q_z + rho * h.x;
-    let c = rho * q_z + h.x;
-    let disc = (b * b - 4.0 * a * c).max(0.0);
-    let t = (2.0 * c / (b + disc.sqrt())).clamp(-1.0, 1.0);
-    let xt34 = (t - rho) / (1.0 - rho * t);
-    // half = atan2(√(4 − |p|²), |p|), 4 − |p|² = q² (1 − t²).
-    let pa = |c: f64, s: f64, q: f64, t: f64| { let mean = s.atan2(c); let half = (q * ((1.0 - t) * (1.0 + t)).max(0.0).sqrt()).atan2(c.hypot(s)); (mean - half, mean + half) };
-    let (b1, b2) = pa(q_y * t, h.y, q_y, t);
-    let (b4, b3) = pa(q_z * xt34, -h.z, q_z, xt34);
-    [b1, b2, b3, b4]
-}
-
-#[test]
-fn zz_scratch() {
-    let mut rng = Rng::new(7);
-    for k in 3..=10 {
-        let d = 10f64.powi(-k);
-        let (mut worst, mut worst_s) = (0.0f64, 0.0f64);
-        for _ in 0..20000 {
-            let rho = rng.range(0.01, 0.99);
-            let hy = 2.0 - d * rng.range(0.5, 1.0);
-            let hz = rng.range(-1.9, 1.9);
-            let q = (4.0 - hy * hy).sqrt() + (4.0 - hz * hz).sqrt();
-            let h = Vec3::new(rng.range(-0.999, 0.999) * q, hy, hz);
-            for (bb, w) in [(gimbal_angles_on_surface(&h, rho).unwrap(), &mut worst), (ik_stable(&h, rho), &mut worst_s)] {
-                let a_f = a_f_exact(&bb, rho);
-                let prop: f64 = (0..4).map(|p| a_f[p].abs() * 2.0 * f64::EPSILON * bb[p].abs().max(1.0)).sum();
-                *w = w.max(f_hand(&bb, rho).abs() / (1e-12 + prop));
-            }
-        }
-        println!("2 - |h_y| ~ {d:e}: worst |f|/tol {worst:.2e}, stable: {worst_s:.2e}");
-    }
 }

@@ -15,13 +15,13 @@ pub struct GimbalRateCommand {
 impl GimbalRateCommand {
     /// `rate_max_rad_s = β̇^m > 0`, `quantum_rad_s = β̇_0` with `0 < β̇_0 ≤ β̇^m`.
     pub fn new(rate_max_rad_s: f64, quantum_rad_s: f64) -> Result<Self, ParamError> {
-        let m = positive("gimbal_rate_max_rad_s", rate_max_rad_s)?;
-        let q = positive("gimbal_rate_quantum_rad_s", quantum_rad_s)?;
+        let m = positive("rate_max_rad_s", rate_max_rad_s)?;
+        let q = positive("rate_quantum_rad_s", quantum_rad_s)?;
         if q > m {
             return Err(ParamError::new(
-                "gimbal_rate_quantum_rad_s",
+                "rate_quantum_rad_s",
                 q,
-                "<= gimbal_rate_max_rad_s",
+                "<= rate_max_rad_s",
             ));
         }
         Ok(Self {

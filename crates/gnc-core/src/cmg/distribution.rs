@@ -12,8 +12,9 @@ use super::Gimbals;
 use crate::{ParamError, finite};
 use nalgebra::Vector4;
 
-/// Smallest `q_s` used in divisions (the pair is then on the envelope; flagged upstream).
-pub(crate) const Q_MIN: f64 = 1e-9;
+/// Smallest `q_s` used in divisions (only the exact corner `|s| = 2`, `x = 0` reaches it;
+/// `q_s³` stays representable).
+pub(crate) const Q_MIN: f64 = 1e-100;
 
 /// The pair quantities of SPEC §2 at one `β`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -52,8 +53,10 @@ impl PairState {
         let x34 = x3 + x4;
         let y = s1 + s2;
         let z = -(s3 + s4);
-        let q_y = libm::sqrt((4.0 - y * y).max(0.0)).max(Q_MIN);
-        let q_z = libm::sqrt((4.0 - z * z).max(0.0)).max(Q_MIN);
+        // q_s = (4 − s²)^½ without cancellation near |s| = 2: x12² + y² = 4 cos²((β1 − β2)/2),
+        // so 4 − y² = x12² + 4 sin²((β1 − β2)/2) (and likewise for pair 3-4).
+        let q_y = libm::hypot(x12, 2.0 * libm::sin(0.5 * (b1 - b2))).max(Q_MIN);
+        let q_z = libm::hypot(x34, 2.0 * libm::sin(0.5 * (b3 - b4))).max(Q_MIN);
         Self {
             x: [x1, x2, x3, x4],
             s: [s1, s2, s3, s4],
@@ -77,13 +80,13 @@ pub struct Distribution {
 }
 
 impl Distribution {
-    /// `0 < ρ < 1`, `k_f ≥ 0` (1/s).
+    /// `0 < ρ < 1`, `k_f > 0` (1/s; SPEC §2 reading `Φ_ρ = −k_f f_ρ`, `k_f > 0`).
     pub fn new(rho: f64, k_f_per_s: f64) -> Result<Self, ParamError> {
         if !(rho.is_finite() && rho > 0.0 && rho < 1.0) {
             return Err(ParamError::new("rho", rho, "0 < rho < 1"));
         }
-        if !(k_f_per_s.is_finite() && k_f_per_s >= 0.0) {
-            return Err(ParamError::new("k_f_per_s", k_f_per_s, "finite and >= 0"));
+        if !(k_f_per_s.is_finite() && k_f_per_s > 0.0) {
+            return Err(ParamError::new("k_f_per_s", k_f_per_s, "finite and > 0"));
         }
         Ok(Self { rho, k_f_per_s })
     }

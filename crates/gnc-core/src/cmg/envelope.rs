@@ -37,15 +37,26 @@ pub fn envelope_ratio(h: &Vec3) -> f64 {
 /// True when `h` (normalised, cluster axes) is inside the envelope with relative margin
 /// `margin` (`envelope_ratio ≤ 1 − margin` and `|h_y|, |h_z| ≤ 2 (1 − margin)`).
 pub fn in_envelope(h: &Vec3, margin: f64) -> bool {
+    // A margin outside [0, 1) (or NaN) is taken as 0.
+    let margin = if (0.0..1.0).contains(&margin) {
+        margin
+    } else {
+        0.0
+    };
     let lim = 2.0 * (1.0 - margin);
     h.y.abs() <= lim && h.z.abs() <= lim && envelope_ratio(h) <= 1.0 - margin
 }
 
-/// Angles of one pair whose momentum sum is `(c, s)` = `(Σ cos β, Σ sin β)`:
-/// `β̄ = atan2(s, c)`, half-spread `Δ/2 = acos(|(c, s)|/2)`; returns `(β̄ − Δ/2, β̄ + Δ/2)`.
-fn pair_angles(c: f64, s: f64) -> (f64, f64) {
+/// Angles of one pair whose momentum sum is `(c, s)` = `(Σ cos β, Σ sin β)` with
+/// `|(c, s)|² = 4 − q²(1 − t²)` (`q` the pair's `q_s`, `t` its `x̃`): mean `β̄ = atan2(s, c)`,
+/// half-spread `Δ/2` from `cos(Δ/2) = |(c, s)|/2`, `sin(Δ/2) = q √((1 − t)(1 + t))/2`
+/// (no `acos` of a number near 1); returns `(β̄ − Δ/2, β̄ + Δ/2)`.
+fn pair_angles(c: f64, s: f64, q: f64, t: f64) -> (f64, f64) {
     let mean = libm::atan2(s, c);
-    let half = libm::acos((libm::sqrt(c * c + s * s) / 2.0).min(1.0));
+    let half = libm::atan2(
+        q * libm::sqrt(((1.0 - t) * (1.0 + t)).max(0.0)),
+        libm::hypot(c, s),
+    );
     (mean - half, mean + half)
 }
 
@@ -67,9 +78,9 @@ pub fn gimbal_angles_on_surface(h: &Vec3, rho: f64) -> Option<Gimbals> {
     let xt34 = (t - rho) / (1.0 - rho * t);
     let x12 = q_y * t;
     let x34 = q_z * xt34;
-    let (b1, b2) = pair_angles(x12, h.y);
+    let (b1, b2) = pair_angles(x12, h.y, q_y, t);
     // Pair 3-4: (Σ cos, Σ sin) = (x34, −z); β3 gets the larger angle.
-    let (b4, b3) = pair_angles(x34, -h.z);
+    let (b4, b3) = pair_angles(x34, -h.z, q_z, xt34);
     let out = [b1, b2, b3, b4];
     out.iter().all(|x| x.is_finite()).then_some(out)
 }

@@ -16,8 +16,9 @@ pub mod geometry;
 
 pub use actuator::{CmgActuator, CmgActuatorParams, CmgTelemetry};
 pub use command::GimbalRateCommand;
+pub use degraded::{DegradedLaw, DegradedOutput};
 pub use distribution::{Distribution, PairState};
-pub use envelope::{gimbal_angles_on_surface, in_envelope, max_hx_on_envelope};
+pub use envelope::{envelope_ratio, gimbal_angles_on_surface, in_envelope, max_hx_on_envelope};
 pub use explicit_law::{CmgHealth, ExplicitLaw, SteeringOutput};
 pub use geometry::{Cluster2Spe, jacobian, momentum};
 

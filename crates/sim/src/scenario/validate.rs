@@ -198,7 +198,7 @@ fn validate_cmg(c: &super::schema::CmgConfig, duration_s: f64) -> Result<(), Inv
         c.rho > 0.0 && c.rho < 1.0,
         "0 < value < 1",
     )?;
-    in_range("actuator.k_f_per_s", c.k_f_per_s, 0.0, 100.0)?;
+    positive_max("actuator.k_f_per_s", c.k_f_per_s, 100.0)?;
     positive_max("actuator.rate_max_rad_s", c.rate_max_rad_s, 10.0)?;
     check(
         "actuator.rate_quantum_rad_s",
