@@ -46,6 +46,7 @@ mod tests {
             h_body_nms: Vec3::new(3.0, -1.0, 2.0),
             beta_rad: [0.3, 2.0, -0.5, 1.1],
             beta_rate_rad_s: [0.0; 4],
+            mass_kg: 1000.0,
         }
     }
 
@@ -127,6 +128,27 @@ mod tests {
             };
             assert_conserved(&b, &loads, &format!("lag {lag}, {failure:?}"));
         }
+    }
+
+    #[test]
+    fn constant_thrust_follows_tsiolkovsky() {
+        // Free space, fixed attitude, thrust F along body x with ṁ = F/I_sp for 100 s:
+        // Δv = I_sp ln(m0/m1) (Tsiolkovsky), m1 = m0 − F t/I_sp.
+        let mut b = body(false);
+        b.mu_m3_s2 = 0.0;
+        let mut x = tumbling();
+        x.omega_body_rad_s = Vec3::zeros();
+        x.h_body_nms = Vec3::zeros();
+        let (f, isp) = (25.0, 2790.0);
+        let loads = Loads { force_body_n: Vec3::new(f, 0.0, 0.0), mass_flow_kg_s: f / isp, ..Default::default() };
+        let v0 = x.v_eci_m_s;
+        for _ in 0..800 {
+            x = rk4_step(&b, &x, &loads, 0.125);
+        }
+        let m1 = 1000.0 - f * 100.0 / isp;
+        assert!((x.mass_kg - m1).abs() < 1e-9);
+        let dv = (x.v_eci_m_s - v0).norm();
+        assert!((dv - isp * (1000.0 / m1).ln()).abs() < 1e-9, "Δv {dv}");
     }
 
     #[test]

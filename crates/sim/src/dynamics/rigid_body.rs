@@ -43,6 +43,8 @@ pub struct RigidState {
     pub beta_rad: Gimbals,
     /// CMG gimbal-rate servo state (rad/s; used when the servo has a lag).
     pub beta_rate_rad_s: Gimbals,
+    /// Spacecraft mass (kg), decreasing with propellant use (inertia kept constant).
+    pub mass_kg: f64,
 }
 
 impl RigidState {
@@ -56,6 +58,7 @@ impl RigidState {
             h_body_nms: self.h_body_nms + d.h_body_nms * h,
             beta_rad: add4(&self.beta_rad, &d.beta_rad, h),
             beta_rate_rad_s: add4(&self.beta_rate_rad_s, &d.beta_rate_rad_s, h),
+            mass_kg: self.mass_kg + d.mass_kg * h,
         }
     }
 }
@@ -69,12 +72,14 @@ pub struct Loads {
     pub force_body_n: Vec3,
     /// Held CMG gimbal-rate command `u` (rad/s).
     pub gimbal_rate_cmd_rad_s: Gimbals,
+    /// Propellant flow `ṁ` (kg/s, ≥ 0).
+    pub mass_flow_kg_s: f64,
 }
 
 /// Mass properties and the gravity/torque environment of the rigid body.
 #[derive(Clone, Copy, Debug)]
 pub struct RigidBody {
-    /// Mass (kg).
+    /// Initial (wet) mass (kg); the state carries the current mass.
     pub mass_kg: f64,
     /// Inertia `J` (kg·m², body axes).
     pub inertia_kg_m2: Mat3,
@@ -109,7 +114,7 @@ impl RigidBody {
     pub fn derivative(&self, x: &RigidState, loads: &Loads) -> RigidState {
         let c = dcm_from_quat(&x.q_body_eci);
         let g = gravity_acceleration(&self.gravity, self.mu_m3_s2, &x.r_eci_m);
-        let accel = g + c.transpose() * loads.force_body_n / self.mass_kg;
+        let accel = g + c.transpose() * loads.force_body_n / x.mass_kg;
         let omega = x.omega_body_rad_s;
         let (h_cmg, m_cmg, beta_dot, rate_dot) = match &self.cmg {
             Some(cmg) => {
@@ -144,6 +149,7 @@ impl RigidBody {
             h_body_nms: -loads.torque_actuator_body_nm,
             beta_rad: beta_dot,
             beta_rate_rad_s: rate_dot,
+            mass_kg: -loads.mass_flow_kg_s,
         }
     }
 }

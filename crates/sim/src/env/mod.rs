@@ -4,6 +4,7 @@
 pub mod gravity_field;
 pub mod gravity_gradient;
 pub mod kepler;
+pub mod magnetic_dipole;
 
 pub use gravity_field::{Gravity, J2_EGM96, gravity_acceleration};
 pub use gravity_gradient::gravity_gradient_torque;

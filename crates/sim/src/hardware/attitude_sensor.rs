@@ -97,6 +97,7 @@ mod tests {
             h_body_nms: Vec3::zeros(),
             beta_rad: [0.0; 4],
             beta_rate_rad_s: [0.0; 4],
+            mass_kg: 1000.0,
         };
         let mut s = AttitudeSensor::new(noise, 7);
         let n = 20_000;

@@ -182,6 +182,7 @@ fn initial_state(s: &Scenario, cmg: Option<&CmgHardware>) -> Result<RigidState, 
         h_body_nms: Vec3::zeros(),
         beta_rad: beta,
         beta_rate_rad_s: [0.0; 4],
+        mass_kg: s.spacecraft.mass_kg,
     })
 }
 
