@@ -31,6 +31,7 @@ pub mod filter;
 mod finite;
 pub mod fsw;
 pub mod guidance;
+pub mod magnetic;
 
 pub use error::ParamError;
 

@@ -5,3 +5,4 @@
 //!   the digital attitude loop of SPEC §5 — closed-loop poles, phase and gain margins.
 
 pub mod attitude_loop;
+pub mod optimal_allocation;

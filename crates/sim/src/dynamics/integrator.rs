@@ -140,7 +140,11 @@ mod tests {
         x.omega_body_rad_s = Vec3::zeros();
         x.h_body_nms = Vec3::zeros();
         let (f, isp) = (25.0, 2790.0);
-        let loads = Loads { force_body_n: Vec3::new(f, 0.0, 0.0), mass_flow_kg_s: f / isp, ..Default::default() };
+        let loads = Loads {
+            force_body_n: Vec3::new(f, 0.0, 0.0),
+            mass_flow_kg_s: f / isp,
+            ..Default::default()
+        };
         let v0 = x.v_eci_m_s;
         for _ in 0..800 {
             x = rk4_step(&b, &x, &loads, 0.125);

@@ -68,8 +68,10 @@ impl RigidState {
 pub struct Loads {
     /// Actuator torque on the body `M^g` (N·m, body axes); the store gets `Ḣ = −M^g`.
     pub torque_actuator_body_nm: Vec3,
-    /// External force (N, body axes).
+    /// External force (N, body axes), e.g. thrusters.
     pub force_body_n: Vec3,
+    /// External torque about O (N·m, body axes), e.g. thrusters, magnetorquers.
+    pub torque_ext_body_nm: Vec3,
     /// Held CMG gimbal-rate command `u` (rad/s).
     pub gimbal_rate_cmd_rad_s: Gimbals,
     /// Propellant flow `ṁ` (kg/s, ≥ 0).
@@ -131,7 +133,7 @@ impl RigidBody {
             None => (Vec3::zeros(), Vec3::zeros(), [0.0; 4], [0.0; 4]),
         };
         let big_g = self.inertia_kg_m2 * omega + x.h_body_nms + h_cmg;
-        let mut m_ext = Vec3::zeros();
+        let mut m_ext = loads.torque_ext_body_nm;
         if self.gravity_gradient {
             m_ext += crate::env::gravity_gradient_torque(
                 self.mu_m3_s2,

@@ -19,7 +19,9 @@ pub const DIPOLE_2015_T: [f64; 3] = [-1501.0e-9, 4797.1e-9, -29442.0e-9];
 /// `280.46061837° + 360.98564736629° (JD − 2451545.0)`; UT1 = UTC assumed).
 pub fn gmst_rad(unix_utc_s: f64) -> f64 {
     let jd = unix_utc_s / 86_400.0 + 2_440_587.5;
-    (280.460_618_37 + 360.985_647_366_29 * (jd - 2_451_545.0)).rem_euclid(360.0).to_radians()
+    (280.460_618_37 + 360.985_647_366_29 * (jd - 2_451_545.0))
+        .rem_euclid(360.0)
+        .to_radians()
 }
 
 /// `B` (tesla) at `r_ecef_m`, Earth-fixed axes.
@@ -35,7 +37,11 @@ pub fn dipole_field_ecef_t(r_ecef_m: &Vec3) -> Vec3 {
 pub fn dipole_field_eci_t(r_eci_m: &Vec3, unix_utc_s: f64) -> Vec3 {
     let (s, c) = gmst_rad(unix_utc_s).sin_cos();
     // r_ecef = R3(θ) r_eci ; B_eci = R3(−θ) B_ecef.
-    let r_ecef = Vec3::new(c * r_eci_m.x + s * r_eci_m.y, -s * r_eci_m.x + c * r_eci_m.y, r_eci_m.z);
+    let r_ecef = Vec3::new(
+        c * r_eci_m.x + s * r_eci_m.y,
+        -s * r_eci_m.x + c * r_eci_m.y,
+        r_eci_m.z,
+    );
     let b = dipole_field_ecef_t(&r_ecef);
     Vec3::new(c * b.x - s * b.y, s * b.x + c * b.y, b.z)
 }

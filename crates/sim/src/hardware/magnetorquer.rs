@@ -33,7 +33,11 @@ impl Magnetorquers {
 
     /// Window edges strictly inside `(t0, t1)`.
     pub fn edges_in(&self, t0: f64, t1: f64) -> impl Iterator<Item = f64> + '_ {
-        self.windows.iter().flatten().flat_map(|&(a, b, _)| [a, b]).filter(move |&e| e > t0 && e < t1)
+        self.windows
+            .iter()
+            .flatten()
+            .flat_map(|&(a, b, _)| [a, b])
+            .filter(move |&e| e > t0 && e < t1)
     }
 }
 
@@ -43,7 +47,10 @@ mod tests {
 
     #[test]
     fn torque_is_m_cross_b() {
-        let m = Magnetorquers { dipole_max_am2: 50.0, windows: [Some((0.0, 10.0, 1.0)), None, Some((5.0, 6.0, -1.0))] };
+        let m = Magnetorquers {
+            dipole_max_am2: 50.0,
+            windows: [Some((0.0, 10.0, 1.0)), None, Some((5.0, 6.0, -1.0))],
+        };
         let b = Vec3::new(0.0, 30e-6, 0.0);
         // (50, 0, 0) × (0, 30 µT, 0) = (0, 0, 1.5e-3) N·m.
         assert!((m.torque_at(1.0, &b) - Vec3::new(0.0, 0.0, 1.5e-3)).norm() < 1e-18);

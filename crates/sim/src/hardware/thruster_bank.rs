@@ -57,7 +57,11 @@ impl ThrusterBank {
 
     /// Window edges strictly inside `(t0, t1)`.
     pub fn edges_in(&self, t0: f64, t1: f64) -> impl Iterator<Item = f64> + '_ {
-        self.windows.iter().flatten().flat_map(|&(a, b)| [a, b]).filter(move |&e| e > t0 && e < t1)
+        self.windows
+            .iter()
+            .flatten()
+            .flat_map(|&(a, b)| [a, b])
+            .filter(move |&e| e > t0 && e < t1)
     }
 }
 
@@ -68,12 +72,39 @@ mod tests {
     #[test]
     fn a_pair_of_opposite_thrusters_gives_a_pure_torque() {
         let mut bank = ThrusterBank {
-            positions_body_m: [Vec3::new(1.0, 0.0, 0.0), Vec3::new(-1.0, 0.0, 0.0), Vec3::zeros(), Vec3::zeros(), Vec3::zeros(), Vec3::zeros(), Vec3::zeros(), Vec3::zeros()],
-            nozzle_dirs_body: [Vec3::y(), -Vec3::y(), Vec3::x(), Vec3::x(), Vec3::x(), Vec3::x(), Vec3::x(), Vec3::x()],
+            positions_body_m: [
+                Vec3::new(1.0, 0.0, 0.0),
+                Vec3::new(-1.0, 0.0, 0.0),
+                Vec3::zeros(),
+                Vec3::zeros(),
+                Vec3::zeros(),
+                Vec3::zeros(),
+                Vec3::zeros(),
+                Vec3::zeros(),
+            ],
+            nozzle_dirs_body: [
+                Vec3::y(),
+                -Vec3::y(),
+                Vec3::x(),
+                Vec3::x(),
+                Vec3::x(),
+                Vec3::x(),
+                Vec3::x(),
+                Vec3::x(),
+            ],
             thrust_n: 2.0,
             isp_m_s: 2000.0,
             failed: [false; 8],
-            windows: [Some((1.0, 3.0)), Some((1.0, 3.0)), None, None, None, None, None, None],
+            windows: [
+                Some((1.0, 3.0)),
+                Some((1.0, 3.0)),
+                None,
+                None,
+                None,
+                None,
+                None,
+                None,
+            ],
         };
         // ρ1 × (−2 e_y) + ρ2 × (2 e_y) = (1,0,0)×(0,−2,0) + (−1,0,0)×(0,2,0) = (0,0,−4).
         let l = bank.loads_at(2.0);

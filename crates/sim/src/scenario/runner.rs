@@ -10,8 +10,11 @@ use super::topics::{ActuatorMsg, AttErrMsg, Channels, CmgMsg, FswMsg, SensorMsg,
 use super::validate::inertia_matrix;
 use crate::SimError;
 use crate::dynamics::{Loads, RigidBody, RigidState, rk4_step};
+use crate::env::magnetic_dipole::dipole_field_eci_t;
 use crate::env::{Gravity, J2_EGM96, MU_EARTH_M3_S2, R_EARTH_EQ_M, circular_orbit_state};
 use crate::hardware::cmg_cluster::CmgHardware;
+use crate::hardware::magnetorquer::Magnetorquers;
+use crate::hardware::thruster_bank::ThrusterBank;
 use crate::hardware::{AttitudeSensor, SensorNoise};
 use crate::log::mcap_log::McapLog;
 use gnc_core::attitude::{attitude_error, dcm_from_quat, euler312_from_quat, quat_from_euler312};
@@ -266,6 +269,67 @@ fn cmg_params(c: &CmgConfig) -> CmgActuatorParams {
     }
 }
 
+/// On/off actuators whose window edges split the integration steps.
+#[derive(Default)]
+pub(crate) struct Pulses {
+    pub thrusters: Option<ThrusterBank>,
+    pub magnetorquers: Option<Magnetorquers>,
+}
+
+/// Integrates `[t, t + T_q)` with RK4 steps of at most `h`, stopping exactly at every
+/// thruster and magnetorquer window edge; loads are constant inside each segment.
+fn propagate_frame(
+    body: &RigidBody,
+    x0: &RigidState,
+    base: &Loads,
+    pulses: &Pulses,
+    t_s: f64,
+    t_q_s: f64,
+    h_max_s: f64,
+    epoch_unix_s: f64,
+) -> RigidState {
+    let t_end = t_s + t_q_s;
+    let mut cuts: Vec<f64> = Vec::new();
+    if let Some(b) = &pulses.thrusters {
+        cuts.extend(b.edges_in(t_s, t_end));
+    }
+    if let Some(m) = &pulses.magnetorquers {
+        cuts.extend(m.edges_in(t_s, t_end));
+    }
+    cuts.sort_by(f64::total_cmp);
+    cuts.dedup();
+    cuts.push(t_end);
+    let mut x = *x0;
+    let mut t0 = t_s;
+    for te in cuts {
+        let seg = te - t0;
+        if seg <= 1e-12 {
+            continue;
+        }
+        let mid = t0 + 0.5 * seg;
+        let mut loads = *base;
+        if let Some(b) = &pulses.thrusters {
+            let l = b.loads_at(mid);
+            loads.force_body_n += l.force_body_n;
+            loads.torque_ext_body_nm += l.torque_body_nm;
+            loads.mass_flow_kg_s += l.mass_flow_kg_s;
+        }
+        if let Some(m) = &pulses.magnetorquers {
+            // B at the segment start (it changes by ~1e-3 per second in LEO).
+            let b_eci = dipole_field_eci_t(&x.r_eci_m, epoch_unix_s + t0);
+            let b_body = dcm_from_quat(&x.q_body_eci) * b_eci;
+            loads.torque_ext_body_nm += m.torque_at(mid, &b_body);
+        }
+        let n = (seg / h_max_s - 1e-9).ceil().max(1.0);
+        let step = seg / n;
+        for _ in 0..n as u64 {
+            x = rk4_step(body, &x, &loads, step);
+        }
+        t0 = te;
+    }
+    x
+}
+
 /// Running CMG statistics.
 struct CmgStats {
     max_abs_f: f64,
@@ -382,6 +446,8 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
     let settle = s.metrics.settle_after_s;
     let progress_every = (n_frames / 200).max(1);
     let failure = cmg_cfg.and_then(|c| c.failure.clone());
+    let epoch_s = s.epoch.unix_utc_s;
+    let pulses = Pulses::default();
 
     let mut stats = ErrorStats::default();
     let mut series = Series::default();
@@ -611,9 +677,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
             p(frame as f64 / n_frames as f64);
         }
 
-        for _ in 0..sub_steps {
-            x = rk4_step(&body, &x, &out.loads, h);
-        }
+        x = propagate_frame(&body, &x, &out.loads, &pulses, t, t_q, h, epoch_s);
         if !finite_state(&x) {
             // The log (dropped on return) keeps every message written so far.
             return Err(SimError::Diverged {
