@@ -24,6 +24,7 @@ fn packet(t: f64) -> SensorPacket {
         v_eci_m_s: Vec3::new(-7.56e3 * (w * t).sin(), 7.56e3 * (w * t).cos(), 0.0),
         h_body_nms: Vec3::new(0.1, 0.2, 0.3),
         gimbal_angles_rad: [0.0; 4],
+        b_body_t: Vec3::zeros(),
     }
 }
 

@@ -84,6 +84,7 @@ fn fsw_and_attitude_functions_do_not_allocate() {
                 ),
                 h_body_nms: Vec3::new(0.1, 0.2, 0.3),
                 gimbal_angles_rad: [0.0; 4],
+                b_body_t: Vec3::zeros(),
             };
             sum += std::hint::black_box(fsw.step(&packet)).command.x;
         }
@@ -134,6 +135,7 @@ fn fsw_with_cmgs_does_not_allocate() {
                 ),
                 h_body_nms: Vec3::new(0.1, 0.2, 0.3),
                 gimbal_angles_rad: [0.3, 2.5, -0.2, 2.8],
+                b_body_t: Vec3::zeros(),
             };
             sum += std::hint::black_box(fsw.step(&packet)).command[0];
         }

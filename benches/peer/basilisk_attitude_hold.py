@@ -9,6 +9,8 @@ Model (Basilisk 2.12.1):
     C20 = -J2/sqrt(5) non-zero), mu = 3.986004418e14 m^3/s^2, R = 6378137 m, J2 = EGM96,
     which are the constants the Rust simulator uses. No SPICE, so Earth's frame is
     inertial; J2 is zonal, so the Earth's rotation doesn't matter.
+  * Gravity-gradient torque (GravityGradientEffector), which the Rust scenario applies by
+    default (spacecraft.gravity_gradient = true).
   * Circular orbit a = 6378.137 km + 600 km, i = 97.8 deg, RAAN = 331.36 deg, argument of
     latitude 0 at t = 0.
   * Initial attitude 10 deg about body (1,1,1)/sqrt(3) off the Hill frame (x radial,
@@ -39,6 +41,7 @@ import numpy as np
 from Basilisk.architecture import messaging
 from Basilisk.fswAlgorithms import attTrackingError, hillPoint, mrpFeedback, rwMotorTorque
 from Basilisk.simulation import (
+    GravityGradientEffector,
     reactionWheelStateEffector,
     simpleNav,
     spacecraft,
@@ -153,8 +156,15 @@ def build():
     sim.AddModelToTask(dyn_task, sc, None, 10)
 
     grav_factory = simIncludeGravBody.gravBodyFactory()
-    earth_j2(grav_factory)
+    earth = earth_j2(grav_factory)
     grav_factory.addBodiesTo(sc)
+
+    # Gravity-gradient torque: on by default in the Rust scenario (spacecraft.gravity_gradient).
+    gg = GravityGradientEffector.GravityGradientEffector()
+    gg.ModelTag = "gravityGradient"
+    gg.addPlanetName(earth.planetName)
+    sc.addDynamicEffector(gg)
+    sim.AddModelToTask(dyn_task, gg, None, 11)
 
     rw_eff = reactionWheelStateEffector.ReactionWheelStateEffector()
     rw_eff.ModelTag = "rwCluster"
@@ -208,7 +218,7 @@ def build():
     sim.AddModelToTask(dyn_task, mass_log)
 
     # Keep every SWIG object alive for the run.
-    keep = (sc, integrator, grav_factory, rw_factory, rw_eff, nav, hill, att_err, ctrl, alloc,
+    keep = (sc, integrator, grav_factory, gg, rw_factory, rw_eff, nav, hill, att_err, ctrl, alloc,
             veh_msg, rw_params_msg)
     return sim, log, mass_log, keep
 

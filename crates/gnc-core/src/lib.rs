@@ -32,6 +32,7 @@ mod finite;
 pub mod fsw;
 pub mod guidance;
 pub mod magnetic;
+pub mod thrusters;
 
 pub use error::ParamError;
 

@@ -109,6 +109,7 @@ fn wobbling_packet(s: u64) -> SensorPacket {
         v_eci_m_s: v,
         h_body_nms: Vec3::new(2.5, 0.4, 0.8),
         gimbal_angles_rad: [0.0; 4],
+        b_body_t: Vec3::zeros(),
     }
 }
 
@@ -461,6 +462,7 @@ fn packet() -> impl Strategy<Value = SensorPacket> {
             v_eci_m_s: v,
             h_body_nms: Vec3::from(h),
             gimbal_angles_rad: [0.0; 4],
+            b_body_t: Vec3::zeros(),
         })
 }
 
@@ -631,6 +633,7 @@ fn closed_loop(t_end: f64, sign: f64) -> Vec<(f64, f64, f64)> {
             v_eci_m_s: x.v,
             h_body_nms: x.h,
             gimbal_angles_rad: [0.0; 4],
+            b_body_t: Vec3::zeros(),
         };
         let out = fsw.step(&pk);
         assert!(

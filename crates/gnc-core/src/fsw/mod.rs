@@ -7,9 +7,14 @@
 pub mod actuator;
 pub mod executive;
 pub mod packet;
+pub mod propulsion;
 pub mod status;
 
 pub use actuator::{ActuatorCommand, IdealTorque, TorqueActuator};
 pub use executive::{Fsw, FswOutput, FswParams, Telemetry};
 pub use packet::SensorPacket;
+pub use propulsion::{
+    BurnSession, DipoleCommand, Propulsion, PropulsionOutput, PropulsionParams, ThrusterCommand,
+    ThrusterConfig, UnloadingConfig,
+};
 pub use status::FswStatus;

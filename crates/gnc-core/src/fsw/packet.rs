@@ -19,6 +19,8 @@ pub struct SensorPacket {
     pub h_body_nms: Vec3,
     /// Measured CMG gimbal angles `β_s` (rad; zeros without CMGs).
     pub gimbal_angles_rad: [f64; 4],
+    /// Magnetometer: geomagnetic induction `B` (tesla, body axes; zero without one).
+    pub b_body_t: Vec3,
 }
 
 impl Default for SensorPacket {
@@ -31,6 +33,7 @@ impl Default for SensorPacket {
             v_eci_m_s: Vec3::zeros(),
             h_body_nms: Vec3::zeros(),
             gimbal_angles_rad: [0.0; 4],
+            b_body_t: Vec3::zeros(),
         }
     }
 }

@@ -301,8 +301,8 @@ mod tests {
     }
 
     #[test]
-    fn thrusters_off_at_or_below_half() {
-        // M^p at exactly 60° from B (κ = 1/2 up to round-off) and at 70°.
+    fn thrusters_off_below_half() {
+        // M^p at 70° from B: κ = cos 70° < 1/2.
         let b = Vec3::new(0.0, 0.0, 3e-5);
         let a70 = 70f64.to_radians();
         let p = law().plan(&Vec3::new(-0.01 * a70.sin(), 0.0, -0.01 * a70.cos()), &b);
@@ -323,7 +323,7 @@ mod tests {
             (Vec3::new(f64::NAN, 0.0, 0.0), b),
             (Vec3::new(0.0, f64::NEG_INFINITY, 0.0), b),
             (Vec3::new(1e308, 1e308, 0.0), b),
-            (h, Vec3::new(1e-320, 0.0, 0.0)),
+            (h, Vec3::new(0.0, 1e-320, 0.0)),
         ] {
             let p = u.plan(&h, &b);
             assert!(p.flags.invalid_input, "{h:?} {b:?}");

@@ -51,9 +51,15 @@ impl AttitudeSensor {
         Vec3::new(n(), n(), n()) * sigma
     }
 
-    /// The packet at time `t_s` for the true state `x` and true actuator momentum
-    /// `h_body_nms` (rotor momentum telemetry).
-    pub fn measure(&mut self, t_s: f64, x: &RigidState, h_body_nms: &Vec3) -> SensorPacket {
+    /// The packet at time `t_s` for the true state `x`, true actuator momentum
+    /// `h_body_nms` (rotor momentum telemetry) and true field `b_body_t` (magnetometer).
+    pub fn measure(
+        &mut self,
+        t_s: f64,
+        x: &RigidState,
+        h_body_nms: &Vec3,
+        b_body_t: &Vec3,
+    ) -> SensorPacket {
         let dq = quat_exp_rotation(&self.gauss3(self.noise.attitude_rad));
         let mut beta = x.beta_rad;
         if self.noise.gimbal_rad > 0.0 {
@@ -70,6 +76,7 @@ impl AttitudeSensor {
             v_eci_m_s: x.v_eci_m_s + self.gauss3(self.noise.velocity_m_s),
             h_body_nms: *h_body_nms,
             gimbal_angles_rad: beta,
+            b_body_t: *b_body_t,
         }
     }
 }
@@ -103,7 +110,7 @@ mod tests {
         let n = 20_000;
         let mut sum2 = Vec3::zeros();
         for _ in 0..n {
-            let p = s.measure(0.0, &x, &Vec3::zeros());
+            let p = s.measure(0.0, &x, &Vec3::zeros(), &Vec3::zeros());
             let v = p.q_body_eci.imag() * 2.0;
             sum2 += v.component_mul(&v);
         }
@@ -115,8 +122,8 @@ mod tests {
         let mut a = AttitudeSensor::new(noise, 7);
         let mut b = AttitudeSensor::new(noise, 7);
         assert_eq!(
-            a.measure(0.0, &x, &Vec3::zeros()),
-            b.measure(0.0, &x, &Vec3::zeros())
+            a.measure(0.0, &x, &Vec3::zeros(), &Vec3::zeros()),
+            b.measure(0.0, &x, &Vec3::zeros(), &Vec3::zeros())
         );
     }
 }

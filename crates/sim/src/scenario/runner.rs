@@ -5,8 +5,11 @@
 //! truth, `Fsw::step` runs and its held command applies over `[t_s, t_s + T_q)`, which the
 //! RK4 integrator covers with whole steps: every control instant is a step boundary.
 use super::metrics::ErrorStats;
-use super::schema::{Actuator, CmgConfig, GravityModel, Scenario};
-use super::topics::{ActuatorMsg, AttErrMsg, Channels, CmgMsg, FswMsg, SensorMsg, TruthMsg};
+use super::schema::{Actuator, CmgConfig, GravityModel, Scenario, ThrusterLayoutChoice};
+use super::topics::{
+    ActuatorMsg, AttErrMsg, Channels, CmgMsg, FswMsg, MagneticMsg, SensorMsg, ThrusterCmdMsg,
+    ThrusterStateMsg, TruthMsg,
+};
 use super::validate::inertia_matrix;
 use crate::SimError;
 use crate::dynamics::{Loads, RigidBody, RigidState, rk4_step};
@@ -21,8 +24,12 @@ use gnc_core::attitude::{attitude_error, dcm_from_quat, euler312_from_quat, quat
 use gnc_core::cmg::envelope::{envelope_ratio, gimbal_angles_on_surface};
 use gnc_core::cmg::{CmgActuator, CmgActuatorParams, Gimbals};
 use gnc_core::control::AttitudeLawParams;
-use gnc_core::fsw::{Fsw, FswParams, IdealTorque, SensorPacket, Telemetry};
+use gnc_core::fsw::{
+    BurnSession, DipoleCommand, Fsw, FswParams, IdealTorque, Propulsion, PropulsionParams,
+    SensorPacket, Telemetry, ThrusterCommand, ThrusterConfig, UnloadingConfig,
+};
 use gnc_core::guidance::{AttitudeGuidance, OrbitalHold, SlewParams};
+use gnc_core::thrusters::ThrusterLayout;
 use gnc_core::{Quat, Vec3};
 use serde::Serialize;
 use std::path::PathBuf;
@@ -69,6 +76,31 @@ pub struct AttitudeMetrics {
     pub flagged_frames: u64,
     /// CMG figures (absent with the ideal actuator).
     pub cmg: Option<CmgMetrics>,
+    /// Thruster and unloading figures (absent without them).
+    pub propulsion: Option<PropulsionMetrics>,
+}
+
+/// Figures of merit of thrusters and magnetorquers over the run.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+pub struct PropulsionMetrics {
+    /// Osculating semi-major axis at the start and the end (m).
+    pub semi_major_axis_start_m: f64,
+    pub semi_major_axis_end_m: f64,
+    /// Propellant used (kg).
+    pub propellant_kg: f64,
+    /// Thruster commands issued and how many were scaled to fit the period.
+    pub thruster_commands: u64,
+    pub scaled_commands: u64,
+    /// Σ |R^p| demanded (N·s).
+    pub demanded_force_impulse_ns: f64,
+    /// Unloading periods planned, and how many had |κ| > 1/2.
+    pub unloading_periods: u64,
+    pub kappa_above_half_periods: u64,
+    /// |H| at the first and the last unloading plan (N·m·s).
+    pub h_norm_first_plan_nms: f64,
+    pub h_norm_last_plan_nms: f64,
+    /// Largest increase of |H| over a period planned with |κ| ≤ 1/2 (N·m·s; ≤ 0: never).
+    pub max_h_norm_increase_nms: f64,
 }
 
 /// Figures of merit of the CMG cluster over the run.
@@ -330,6 +362,93 @@ fn propagate_frame(
     x
 }
 
+/// Orbit and propulsion bookkeeping of a run.
+#[derive(Default)]
+struct OrbitStats {
+    sma_start_m: f64,
+    commands: u64,
+    scaled_commands: u64,
+    demanded_impulse_ns: f64,
+    dipole_periods: u64,
+    kappa_above_half: u64,
+    /// (|H|, κ) at each unloading plan.
+    h_norm_at_plans: Vec<(f64, f64)>,
+}
+
+/// Osculating semi-major axis from vis-viva (point-mass μ).
+fn semi_major_axis(x: &RigidState) -> f64 {
+    let r = x.r_eci_m.norm();
+    1.0 / (2.0 / r - x.v_eci_m_s.norm_squared() / MU_EARTH_M3_S2)
+}
+
+/// The propulsion executive and its hardware, when the scenario fits thrusters or
+/// magnetorquers.
+fn build_propulsion(s: &Scenario) -> Result<(Option<Propulsion>, Pulses), SimError> {
+    let mut pulses = Pulses::default();
+    let thrusters = match &s.thrusters {
+        Some(t) => {
+            let layout = match t.layout {
+                ThrusterLayoutChoice::Eo => ThrusterLayout::eo_default()?,
+                ThrusterLayoutChoice::Rv => {
+                    let (a, b, bx, by, bz) = ThrusterLayout::rv_default_params();
+                    ThrusterLayout::rv_default(a, b, bx, by, bz)?
+                }
+            };
+            let mut failed = [false; 8];
+            for f in &t.failed {
+                failed[usize::from(*f) - 1] = true;
+            }
+            pulses.thrusters = Some(ThrusterBank {
+                positions_body_m: *layout.positions_body_m(),
+                nozzle_dirs_body: *layout.nozzle_dirs_body(),
+                thrust_n: layout.thrust_n(),
+                isp_m_s: t.isp_m_s,
+                failed,
+                windows: [None; 8],
+            });
+            Some(ThrusterConfig {
+                layout,
+                period_s: t.period_s,
+                min_on_s: t.min_on_s,
+                delay_s: t.delay_s,
+                failed,
+            })
+        }
+        None => None,
+    };
+    let mut burns = [None; 4];
+    for (slot, b) in burns.iter_mut().zip(&s.burns) {
+        *slot = Some(BurnSession {
+            start_s: b.start_s,
+            periods: b.periods,
+            impulse_ns: b.impulse_ns,
+        });
+    }
+    let unloading = s.magnetorquers.as_ref().map(|m| {
+        pulses.magnetorquers = Some(Magnetorquers {
+            dipole_max_am2: m.dipole_max_am2,
+            windows: [None; 3],
+        });
+        UnloadingConfig {
+            dipole_max_am2: m.dipole_max_am2,
+            period_s: m.period_s,
+            delay_s: m.delay_s,
+            start_s: m.start_s,
+            stop_s: m.stop_s.unwrap_or(f64::INFINITY),
+            h_target_body_nms: Vec3::from(m.h_target_body_nms),
+        }
+    });
+    if thrusters.is_none() && unloading.is_none() {
+        return Ok((None, pulses));
+    }
+    let p = Propulsion::new(&PropulsionParams {
+        thrusters,
+        burns,
+        unloading,
+    })?;
+    Ok((Some(p), pulses))
+}
+
 /// Running CMG statistics.
 struct CmgStats {
     max_abs_f: f64,
@@ -431,6 +550,8 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
                 &mut log,
                 s.simulation.log_topics.as_deref(),
                 cmg_hw.is_some(),
+                s.thrusters.is_some(),
+                s.magnetorquers.is_some(),
             )?;
             Some((log, ch))
         }
@@ -447,7 +568,13 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
     let progress_every = (n_frames / 200).max(1);
     let failure = cmg_cfg.and_then(|c| c.failure.clone());
     let epoch_s = s.epoch.unix_utc_s;
-    let pulses = Pulses::default();
+    let (mut propulsion, mut pulses) = build_propulsion(s)?;
+    let mut orbit = OrbitStats {
+        sma_start_m: semi_major_axis(&x),
+        ..Default::default()
+    };
+    let mut last_plan: Option<DipoleCommand> = None;
+    let mut last_thr: Option<ThrusterCommand> = None;
 
     let mut stats = ErrorStats::default();
     let mut series = Series::default();
@@ -481,8 +608,36 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
             }
         }
         let h_total = body.momentum_body_nms(&x);
-        let packet = sensor.measure(t, &x, &h_total);
+        let b_body = if pulses.magnetorquers.is_some() {
+            dcm_from_quat(&x.q_body_eci) * dipole_field_eci_t(&x.r_eci_m, epoch_s + t)
+        } else {
+            Vec3::zeros()
+        };
+        let packet = sensor.measure(t, &x, &h_total, &b_body);
         let out = app.step(&packet);
+        if let Some(p) = propulsion.as_mut() {
+            let po = p.step(&packet);
+            if let (Some(cmd), Some(bank)) = (po.thruster, pulses.thrusters.as_mut()) {
+                bank.windows = cmd.windows;
+                orbit.commands += 1;
+                if cmd.allocation.scale < 1.0 {
+                    orbit.scaled_commands += 1;
+                }
+                orbit.demanded_impulse_ns += cmd.impulse_force_body_ns.norm();
+                last_thr = Some(cmd);
+            }
+            if let (Some(cmd), Some(m)) = (po.dipole, pulses.magnetorquers.as_mut()) {
+                m.windows = cmd.windows;
+                if cmd.plan.kappa.abs() > 0.5 {
+                    orbit.kappa_above_half += 1;
+                }
+                orbit.dipole_periods += 1;
+                orbit
+                    .h_norm_at_plans
+                    .push((packet.h_body_nms.norm(), cmd.plan.kappa));
+                last_plan = Some(cmd);
+            }
+        }
         frames += 1;
         let tm = out.telemetry;
         if !tm.status.nominal() {
@@ -631,6 +786,62 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
                 if let (Some(c), Some(m)) = (ch.cmg, &cmg_msg) {
                     log.write(c, ts, m)?;
                 }
+                if let (Some(c), Some(cmd)) = (ch.thruster_cmd, &last_thr)
+                    && (cmd.t_r_s - t).abs() < 0.5 * t_q
+                {
+                    let a = &cmd.allocation;
+                    log.write(
+                        c,
+                        ts,
+                        &ThrusterCmdMsg {
+                            t_s: t,
+                            impulse_force_body_ns: arr3(&cmd.impulse_force_body_ns),
+                            impulse_torque_body_nms: arr3(&cmd.impulse_torque_body_nms),
+                            on_times_s: a.on_times_s,
+                            scale: a.scale,
+                            propellant_time_s: a.propellant_time_s,
+                            residual_force_ns: arr3(&a.residual_force_ns),
+                        },
+                    )?;
+                }
+                if let (Some(c), Some(bank)) = (ch.thruster_state, &pulses.thrusters) {
+                    let l = bank.loads_at(t);
+                    log.write(
+                        c,
+                        ts,
+                        &ThrusterStateMsg {
+                            t_s: t,
+                            force_body_n: arr3(&l.force_body_n),
+                            torque_body_nm: arr3(&l.torque_body_nm),
+                            firing: l.firing,
+                            mass_kg: x.mass_kg,
+                            semi_major_axis_m: semi_major_axis(&x),
+                        },
+                    )?;
+                }
+                if let (Some(c), Some(m)) = (ch.magnetic, &pulses.magnetorquers) {
+                    let (kappa, h_plan, on) =
+                        last_plan.map_or((f64::NAN, [0.0; 3], [0.0; 3]), |p| {
+                            (
+                                p.plan.kappa,
+                                arr3(&(p.plan.torque_impulse_nms * -1.0)),
+                                p.plan.on_times_s,
+                            )
+                        });
+                    log.write(
+                        c,
+                        ts,
+                        &MagneticMsg {
+                            t_s: t,
+                            dipole_body_am2: arr3(&m.dipole_at(t)),
+                            b_body_t: arr3(&packet.b_body_t),
+                            torque_body_nm: arr3(&m.torque_at(t, &packet.b_body_t)),
+                            kappa,
+                            h_at_plan_body_nms: h_plan,
+                            on_times_s: on,
+                        },
+                    )?;
+                }
                 if let Some(c) = ch.attitude_error {
                     log.write(
                         c,
@@ -721,6 +932,24 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
             max_torque_cmd_nm: max_torque,
             final_h_body_nms: arr3(&body.momentum_body_nms(&x)),
             flagged_frames: flagged,
+            propulsion: propulsion.as_ref().map(|_| PropulsionMetrics {
+                semi_major_axis_start_m: orbit.sma_start_m,
+                semi_major_axis_end_m: semi_major_axis(&x),
+                propellant_kg: s.spacecraft.mass_kg - x.mass_kg,
+                thruster_commands: orbit.commands,
+                scaled_commands: orbit.scaled_commands,
+                demanded_force_impulse_ns: orbit.demanded_impulse_ns,
+                unloading_periods: orbit.dipole_periods,
+                kappa_above_half_periods: orbit.kappa_above_half,
+                h_norm_first_plan_nms: orbit.h_norm_at_plans.first().map_or(f64::NAN, |p| p.0),
+                h_norm_last_plan_nms: orbit.h_norm_at_plans.last().map_or(f64::NAN, |p| p.0),
+                max_h_norm_increase_nms: orbit
+                    .h_norm_at_plans
+                    .windows(2)
+                    .filter(|w| w[0].1.abs() <= 0.5)
+                    .map(|w| w[1].0 - w[0].0)
+                    .fold(f64::NEG_INFINITY, f64::max),
+            }),
             cmg: body.cmg.map(|_| CmgMetrics {
                 max_abs_f_rho: cstats.max_abs_f,
                 final_abs_f_rho: cstats.final_abs_f,

@@ -37,6 +37,15 @@ pub struct Scenario {
     /// Environment models.
     #[serde(default)]
     pub environment: Environment,
+    /// Eight PWM thrusters (SPEC §3), if fitted.
+    #[serde(default)]
+    pub thrusters: Option<ThrustersConfig>,
+    /// Orbit-keeping burn sessions (at most 4; need thrusters).
+    #[serde(default)]
+    pub burns: Vec<Burn>,
+    /// Magnetorquers with momentum unloading (SPEC §4), if fitted.
+    #[serde(default)]
+    pub magnetorquers: Option<MagnetorquersConfig>,
     /// Which figures of merit to compute.
     #[serde(default)]
     pub metrics: Metrics,
@@ -426,4 +435,71 @@ impl Default for Metrics {
             settle_after_s: default_settle(),
         }
     }
+}
+
+/// Which shipped thruster geometry.
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum ThrusterLayoutChoice {
+    /// EO: eight electric thrusters at the body corners, `P^m = 83 mN`.
+    Eo,
+    /// RV: eight DST-25, `P^m = 25 N`.
+    Rv,
+}
+
+/// The thruster subsystem.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ThrustersConfig {
+    /// Geometry (`gnc_core::thrusters::ThrusterLayout::{eo_default, rv_default}`).
+    pub layout: ThrusterLayoutChoice,
+    /// Effective exhaust velocity (m/s). EO gives none: 15 690 m/s is the SPT-100's
+    /// 1600 s, the Hall thruster whose nominal thrust is EO's 83 mN.
+    pub isp_m_s: f64,
+    /// PWM period `T_u^e` (s).
+    pub period_s: f64,
+    /// Minimum on-time `τ_m` (s).
+    #[serde(default)]
+    pub min_on_s: f64,
+    /// Command delay `T_zu^e` (s).
+    #[serde(default)]
+    pub delay_s: f64,
+    /// Failed-off thrusters (1..8).
+    #[serde(default)]
+    pub failed: Vec<u8>,
+}
+
+/// One orbit-keeping session: `periods` PWM periods from `start_s`, total `impulse_ns`
+/// along the orbital velocity.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Burn {
+    /// Start (s).
+    pub start_s: f64,
+    /// PWM periods.
+    pub periods: u32,
+    /// Impulse (N·s).
+    pub impulse_ns: f64,
+}
+
+/// Magnetorquers and the unloading law.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct MagnetorquersConfig {
+    /// `l^m` (A·m²).
+    pub dipole_max_am2: f64,
+    /// `T_u^m` (s).
+    pub period_s: f64,
+    /// `T_zu^m` (s).
+    #[serde(default)]
+    pub delay_s: f64,
+    /// Unloading from (s).
+    #[serde(default)]
+    pub start_s: f64,
+    /// Unloading until (s; default: the whole run).
+    #[serde(default)]
+    pub stop_s: Option<f64>,
+    /// Target cluster momentum (N·m·s, body axes).
+    #[serde(default)]
+    pub h_target_body_nms: [f64; 3],
 }

@@ -93,14 +93,69 @@ pub struct AttErrMsg {
 }
 
 /// Every topic a run can log.
-pub const ALL_TOPICS: [&str; 6] = [
+pub const ALL_TOPICS: [&str; 9] = [
     "/truth/state",
     "/truth/attitude_error",
     "/sensor/packet",
     "/fsw/telemetry",
     "/actuator/state",
     "/cmg/state",
+    "/thrusters/command",
+    "/thrusters/state",
+    "/magnetic/state",
 ];
+
+/// `/thrusters/command`: one message per PWM period with a command.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct ThrusterCmdMsg {
+    pub t_s: f64,
+    /// Demanded force impulse R^p (N·s, body axes).
+    pub impulse_force_body_ns: [f64; 3],
+    /// Demanded torque impulse M^p (N·m·s, body axes).
+    pub impulse_torque_body_nms: [f64; 3],
+    /// Explicit-law on-times τ_p (s).
+    pub on_times_s: [f64; 8],
+    /// Scaling applied to fit the period (1 = demand met).
+    pub scale: f64,
+    /// Σ τ_p (thruster-seconds).
+    pub propellant_time_s: f64,
+    /// Demanded − realised force impulse (N·s).
+    pub residual_force_ns: [f64; 3],
+}
+
+/// `/thrusters/state`: realised thrust (sampled at the logging instant).
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct ThrusterStateMsg {
+    pub t_s: f64,
+    /// R^e (N, body axes).
+    pub force_body_n: [f64; 3],
+    /// M^e about O (N·m, body axes).
+    pub torque_body_nm: [f64; 3],
+    /// Thrusters firing.
+    pub firing: u8,
+    /// Spacecraft mass (kg).
+    pub mass_kg: f64,
+    /// Osculating semi-major axis (m, vis-viva with point-mass μ).
+    pub semi_major_axis_m: f64,
+}
+
+/// `/magnetic/state`: magnetorquers and unloading.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct MagneticMsg {
+    pub t_s: f64,
+    /// Dipole L^m (A·m², body axes).
+    pub dipole_body_am2: [f64; 3],
+    /// Field B (T, body axes).
+    pub b_body_t: [f64; 3],
+    /// Torque L^m × B (N·m, body axes).
+    pub torque_body_nm: [f64; 3],
+    /// κ of the last plan.
+    pub kappa: f64,
+    /// Cluster momentum H at the last plan (N·m·s, body axes).
+    pub h_at_plan_body_nms: [f64; 3],
+    /// Planned on-times (s).
+    pub on_times_s: [f64; 3],
+}
 
 /// The channel ids of a run (`None`: topic not logged).
 #[derive(Clone, Copy, Debug, Default)]
@@ -111,6 +166,9 @@ pub struct Channels {
     pub fsw: Option<ChannelId>,
     pub actuator: Option<ChannelId>,
     pub cmg: Option<ChannelId>,
+    pub thruster_cmd: Option<ChannelId>,
+    pub thruster_state: Option<ChannelId>,
+    pub magnetic: Option<ChannelId>,
 }
 
 impl Channels {
@@ -120,6 +178,8 @@ impl Channels {
         log: &mut McapLog,
         topics: Option<&[String]>,
         has_cmg: bool,
+        has_thrusters: bool,
+        has_magnetorquers: bool,
     ) -> Result<Self, LogError> {
         use FieldKind::{Array, Bool, Integer, Quat, Scalar, Vec3};
         let want = |t: &str| topics.is_none_or(|l| l.iter().any(|x| x == t));
@@ -217,6 +277,52 @@ impl Channels {
                 ],
             );
             ch.cmg = Some(log.add_channel("/cmg/state", "gnc.CmgState", &schema)?);
+        }
+        if has_thrusters && want("/thrusters/command") {
+            let schema = json_schema_for_f64_fields(
+                "gnc.ThrusterCommand",
+                &[
+                    ("t_s", Scalar),
+                    ("impulse_force_body_ns", Vec3),
+                    ("impulse_torque_body_nms", Vec3),
+                    ("on_times_s", Array(8)),
+                    ("scale", Scalar),
+                    ("propellant_time_s", Scalar),
+                    ("residual_force_ns", Vec3),
+                ],
+            );
+            ch.thruster_cmd =
+                Some(log.add_channel("/thrusters/command", "gnc.ThrusterCommand", &schema)?);
+        }
+        if has_thrusters && want("/thrusters/state") {
+            let schema = json_schema_for_f64_fields(
+                "gnc.ThrusterState",
+                &[
+                    ("t_s", Scalar),
+                    ("force_body_n", Vec3),
+                    ("torque_body_nm", Vec3),
+                    ("firing", Integer),
+                    ("mass_kg", Scalar),
+                    ("semi_major_axis_m", Scalar),
+                ],
+            );
+            ch.thruster_state =
+                Some(log.add_channel("/thrusters/state", "gnc.ThrusterState", &schema)?);
+        }
+        if has_magnetorquers && want("/magnetic/state") {
+            let schema = json_schema_for_f64_fields(
+                "gnc.MagneticState",
+                &[
+                    ("t_s", Scalar),
+                    ("dipole_body_am2", Vec3),
+                    ("b_body_t", Vec3),
+                    ("torque_body_nm", Vec3),
+                    ("kappa", Scalar),
+                    ("h_at_plan_body_nms", Vec3),
+                    ("on_times_s", Vec3),
+                ],
+            );
+            ch.magnetic = Some(log.add_channel("/magnetic/state", "gnc.MagneticState", &schema)?);
         }
         Ok(ch)
     }

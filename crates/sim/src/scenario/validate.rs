@@ -176,6 +176,89 @@ pub fn validate(s: &Scenario) -> Result<(), Invalid> {
             )?;
         }
     }
+    if let Some(t) = &s.thrusters {
+        positive_max("thrusters.isp_m_s", t.isp_m_s, 1e6)?;
+        multiple_of("thrusters.period_s", t.period_s, t_q, "sensors.t_q_s")?;
+        check(
+            "thrusters.min_on_s",
+            t.min_on_s,
+            t.min_on_s >= 0.0 && t.min_on_s < t.period_s,
+            "0 ≤ value < thrusters.period_s",
+        )?;
+        check(
+            "thrusters.delay_s",
+            t.delay_s,
+            t.delay_s >= 0.0 && t.delay_s < t.period_s,
+            "0 ≤ value < thrusters.period_s",
+        )?;
+        for (i, f) in t.failed.iter().enumerate() {
+            check(
+                &format!("thrusters.failed[{i}]"),
+                f64::from(*f),
+                (1..=8).contains(f),
+                "1..=8",
+            )?;
+        }
+    }
+    check(
+        "burns",
+        s.burns.len() as f64,
+        s.burns.len() <= 4,
+        "at most 4 sessions",
+    )?;
+    for (i, b) in s.burns.iter().enumerate() {
+        check(
+            &format!("burns[{i}]"),
+            b.start_s,
+            s.thrusters.is_some(),
+            "a [thrusters] table (burns need thrusters)",
+        )?;
+        in_range(
+            &format!("burns[{i}].start_s"),
+            b.start_s,
+            0.0,
+            sim.duration_s,
+        )?;
+        check(
+            &format!("burns[{i}].periods"),
+            f64::from(b.periods),
+            b.periods >= 1 && b.periods <= 100_000,
+            "1..=100000",
+        )?;
+        in_range(&format!("burns[{i}].impulse_ns"), b.impulse_ns, -1e7, 1e7)?;
+        if s.thrusters.is_some() {
+            check(
+                &format!("burns[{i}].start_s"),
+                b.start_s,
+                is_multiple(b.start_s + t_q, t_q),
+                &format!("a multiple of sensors.t_q_s = {t_q}"),
+            )?;
+        }
+    }
+    if let Some(m) = &s.magnetorquers {
+        positive_max("magnetorquers.dipole_max_am2", m.dipole_max_am2, 1e5)?;
+        multiple_of("magnetorquers.period_s", m.period_s, t_q, "sensors.t_q_s")?;
+        check(
+            "magnetorquers.delay_s",
+            m.delay_s,
+            m.delay_s >= 0.0 && m.delay_s < m.period_s,
+            "0 ≤ value < magnetorquers.period_s",
+        )?;
+        in_range("magnetorquers.start_s", m.start_s, 0.0, sim.duration_s)?;
+        if let Some(stop) = m.stop_s {
+            check(
+                "magnetorquers.stop_s",
+                stop,
+                stop >= m.start_s,
+                "≥ magnetorquers.start_s",
+            )?;
+        }
+        each3(
+            "magnetorquers.h_target_body_nms",
+            &m.h_target_body_nms,
+            |f, x| in_range(f, x, -1e4, 1e4),
+        )?;
+    }
     check(
         "metrics.settle_after_s",
         s.metrics.settle_after_s,
