@@ -125,5 +125,35 @@ fn bench_cmg(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, bench_law, bench_fsw, bench_conversions, bench_cmg);
+fn bench_thrusters_magnetics(c: &mut Criterion) {
+    use gnc_core::magnetic::MagneticUnloading;
+    use gnc_core::thrusters::{ExplicitAllocator, Pwm, ThrusterLayout};
+    let layout = ThrusterLayout::eo_default().unwrap();
+    let alloc = ExplicitAllocator::new(&layout, 32.0).unwrap();
+    let force = Vec3::new(3.7, 0.2, -0.1);
+    let torque = Vec3::new(0.01, -0.02, 0.005);
+    c.bench_function("thrusters_explicit_allocation", |b| {
+        b.iter(|| alloc.allocate(black_box(&force), black_box(&torque)))
+    });
+    let pwm = Pwm::new(32.0, 0.1, 0.5).unwrap();
+    let tau = alloc.allocate(&force, &torque).on_times_s;
+    c.bench_function("thrusters_pwm_windows", |b| {
+        b.iter(|| pwm.windows(black_box(700.0), black_box(&tau)))
+    });
+    let unl = MagneticUnloading::new(50.0, 32.0, 0.25).unwrap();
+    let h = Vec3::new(2.5, 0.4, 0.8);
+    let bf = Vec3::new(12e-6, -25e-6, 18e-6);
+    c.bench_function("magnetic_unloading_plan", |b| {
+        b.iter(|| unl.plan(black_box(&h), black_box(&bf)))
+    });
+}
+
+criterion_group!(
+    benches,
+    bench_law,
+    bench_fsw,
+    bench_conversions,
+    bench_cmg,
+    bench_thrusters_magnetics
+);
 criterion_main!(benches);
