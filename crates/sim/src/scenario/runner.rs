@@ -321,19 +321,25 @@ fn propagate_frame(
     epoch_unix_s: f64,
 ) -> RigidState {
     let t_end = t_s + t_q_s;
-    let mut cuts: Vec<f64> = Vec::new();
-    if let Some(b) = &pulses.thrusters {
-        cuts.extend(b.edges_in(t_s, t_end));
+    // At most 2 edges per thruster and per magnetorquer axis, plus the frame end: no heap.
+    let mut cuts = [0.0_f64; 2 * 8 + 2 * 3 + 1];
+    let mut n_cuts = 0;
+    let thr = pulses.thrusters.iter().flat_map(|b| b.edges_in(t_s, t_end));
+    let mag = pulses
+        .magnetorquers
+        .iter()
+        .flat_map(|m| m.edges_in(t_s, t_end));
+    for e in thr.chain(mag).chain(std::iter::once(t_end)) {
+        if let Some(slot) = cuts.get_mut(n_cuts) {
+            *slot = e;
+            n_cuts += 1;
+        }
     }
-    if let Some(m) = &pulses.magnetorquers {
-        cuts.extend(m.edges_in(t_s, t_end));
-    }
+    let cuts = &mut cuts[..n_cuts];
     cuts.sort_by(f64::total_cmp);
-    cuts.dedup();
-    cuts.push(t_end);
     let mut x = *x0;
     let mut t0 = t_s;
-    for te in cuts {
+    for &te in cuts.iter() {
         let seg = te - t0;
         if seg <= 1e-12 {
             continue;
