@@ -122,23 +122,20 @@ impl UnloadingPlan {
 /// `v/|v|`, computed on `v / max_i |v_i|` so that neither tiny nor huge finite components
 /// underflow or overflow; `None` for a zero or non-finite `v`.
 fn unit(v: &Vec3) -> Option<Vec3> {
-    let s = v.x.abs().max(v.y.abs()).max(v.z.abs());
-    if !(s.is_finite() && s > 0.0) {
-        return None;
-    }
-    let w = v / s;
-    let u = w / w.norm();
-    finite::vec3(&u).then_some(u)
+    unit_and_norm(v).map(|(u, _)| u)
 }
 
-/// `|v|` without intermediate underflow/overflow; `None` when zero or not finite.
-fn norm(v: &Vec3) -> Option<f64> {
+/// `(v/|v|, |v|)` by the same scaling as [`unit`], with one division.
+fn unit_and_norm(v: &Vec3) -> Option<(Vec3, f64)> {
     let s = v.x.abs().max(v.y.abs()).max(v.z.abs());
     if !(s.is_finite() && s > 0.0) {
         return None;
     }
-    let n = s * (v / s).norm();
-    (n.is_finite() && n > 0.0).then_some(n)
+    let w = v * (1.0 / s);
+    let wn = w.norm();
+    let u = w * (1.0 / wn);
+    let n = s * wn;
+    (finite::vec3(&u) && n.is_finite() && n > 0.0).then_some((u, n))
 }
 
 /// The unloading law with its parameters `l^m`, `T_u^m`, `T_zu^m` (SPEC §4).
@@ -186,7 +183,7 @@ impl MagneticUnloading {
         if !(finite::vec3(h_excess_body_nms) && finite::vec3(b_body_t)) {
             return UnloadingPlan::INVALID;
         }
-        let (Some(b_hat), Some(b_norm)) = (unit(b_body_t), norm(b_body_t)) else {
+        let Some((b_hat, b_norm)) = unit_and_norm(b_body_t) else {
             return UnloadingPlan::INVALID;
         };
         let l_max = self.pwm.dipole_max_am2();
@@ -202,12 +199,13 @@ impl MagneticUnloading {
         let use_thrusters = kappa.abs() > KAPPA_THRUSTER_THRESHOLD;
 
         // Dipole impulse, signs and unscaled on-times.
-        let l_mp = b_hat.cross(&m_pm) / b_norm;
+        let l_mp = b_hat.cross(&m_pm) * (1.0 / b_norm);
         let signs = [sign(l_mp.x), sign(l_mp.y), sign(l_mp.z)];
+        let inv_l = 1.0 / l_max;
         let tilde = [
-            l_mp.x.abs() / l_max,
-            l_mp.y.abs() / l_max,
-            l_mp.z.abs() / l_max,
+            l_mp.x.abs() * inv_l,
+            l_mp.y.abs() * inv_l,
+            l_mp.z.abs() * inv_l,
         ];
         let tilde_max = tilde[0].max(tilde[1]).max(tilde[2]);
         let (scale, scaled) = if tilde_max > period {
