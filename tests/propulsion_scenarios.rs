@@ -7,14 +7,26 @@ use sim::scenario::{RunOptions, load_file, run};
 use std::path::Path;
 
 fn scenario(name: &str) -> sim::scenario::Scenario {
-    load_file(&Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios").join(name)).unwrap()
+    load_file(
+        &Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("scenarios")
+            .join(name),
+    )
+    .unwrap()
 }
 
 #[test]
 fn orbit_raising_session_delivers_41_ns_in_11_periods() {
     let sc = scenario("eo_orbit_raise.toml");
     let dir = support::temp_dir("orbit-raise");
-    let out = run(&sc, RunOptions { out_dir: Some(dir.clone()), ..Default::default() }).unwrap();
+    let out = run(
+        &sc,
+        RunOptions {
+            out_dir: Some(dir.clone()),
+            ..Default::default()
+        },
+    )
+    .unwrap();
     let m = &out.summary.metrics;
     let p = m.propulsion.as_ref().unwrap();
     // 11 PWM periods, none scaled: the demand (41 N·s / 11 per period) fits in 32 s.
@@ -26,22 +38,46 @@ fn orbit_raising_session_delivers_41_ns_in_11_periods() {
     let dv = 41.0 / sc.spacecraft.mass_kg;
     let expected = 2.0 * a0 * dv / v;
     let got = p.semi_major_axis_end_m - a0;
-    assert!((got - expected).abs() < 0.01 * expected, "Δa {got} m vs {expected} m");
+    assert!(
+        (got - expected).abs() < 0.01 * expected,
+        "Δa {got} m vs {expected} m"
+    );
     // Propellant: every thruster-second burns P^m/I_sp; the on-times come from the log.
     let msgs = support::read_mcap(&dir.join("run.mcap"));
     let on_time: f64 = msgs
         .iter()
         .filter(|m| m.0 == "/thrusters/command")
-        .map(|m| m.3["on_times_s"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).sum::<f64>())
+        .map(|m| {
+            m.3["on_times_s"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_f64().unwrap())
+                .sum::<f64>()
+        })
         .sum();
     let thrusters = sc.thrusters.as_ref().unwrap();
     let expected_kg = 0.083 * on_time / thrusters.isp_m_s;
-    assert!((p.propellant_kg - expected_kg).abs() < 1e-3 * expected_kg, "{} vs {expected_kg}", p.propellant_kg);
+    assert!(
+        (p.propellant_kg - expected_kg).abs() < 1e-3 * expected_kg,
+        "{} vs {expected_kg}",
+        p.propellant_kg
+    );
     // The along-track impulse is 41 N·s, so Σ τ P^m ≥ 41 N·s (cant losses only add).
-    assert!(0.083 * on_time >= 41.0 * 0.999, "Σ τ P^m = {}", 0.083 * on_time);
+    assert!(
+        0.083 * on_time >= 41.0 * 0.999,
+        "Σ τ P^m = {}",
+        0.083 * on_time
+    );
     // Attitude held by the CMGs through the burn.
-    assert!(m.att_err_rms_arcsec < 3.0 && m.att_err_max_arcsec < 10.0, "{m:?}");
-    assert!(msgs.iter().any(|m| m.0 == "/thrusters/state" && m.3["firing"].as_u64().unwrap() > 0));
+    assert!(
+        m.att_err_rms_arcsec < 3.0 && m.att_err_max_arcsec < 10.0,
+        "{m:?}"
+    );
+    assert!(
+        msgs.iter()
+            .any(|m| m.0 == "/thrusters/state" && m.3["firing"].as_u64().unwrap() > 0)
+    );
 }
 
 #[test]
@@ -53,8 +89,14 @@ fn magnetic_unloading_reduces_the_cluster_momentum() {
     assert!(p.unloading_periods > 100);
     // Never increases |H| over a period planned with |κ| ≤ 1/2 (SPEC §4), and unloads.
     assert!(p.max_h_norm_increase_nms <= 0.0, "{p:?}");
-    assert!(p.h_norm_last_plan_nms < 0.5 * p.h_norm_first_plan_nms, "{p:?}");
+    assert!(
+        p.h_norm_last_plan_nms < 0.5 * p.h_norm_first_plan_nms,
+        "{p:?}"
+    );
     // Initial |H| = |{2.5, 0.4, 0.8}| (SPEC §9).
-    assert!((p.h_norm_first_plan_nms - (2.5f64 * 2.5 + 0.16 + 0.64).sqrt()).abs() < 0.05, "{p:?}");
+    assert!(
+        (p.h_norm_first_plan_nms - (2.5f64 * 2.5 + 0.16 + 0.64).sqrt()).abs() < 0.05,
+        "{p:?}"
+    );
     assert!(out.summary.metrics.att_err_max_arcsec < 30.0);
 }

@@ -2,7 +2,10 @@
 
 The native module :mod:`gnc._gnc` (Rust, pyo3) provides the flight laws on numpy float64
 arrays (attitude kinematics, the digital attitude law, the 2-SPE CMG cluster of SPEC §2:
-:class:`Cmg2Spe`, :class:`GimbalRateCommand`, :class:`DegradedCmgLaw`); this package
+:class:`Cmg2Spe`, :class:`GimbalRateCommand`, :class:`DegradedCmgLaw`; the eight PWM
+thrusters of SPEC §3: :class:`ThrusterLayout`, :class:`ExplicitAllocator`,
+:func:`allocate_explicit`, :func:`allocate_optimal`, :class:`Pwm`; the magnetic unloading
+law of SPEC §4: :class:`MagneticUnloading`, :class:`UnloadingPlan`); this package
 re-exports it and adds scenario runs returning dicts, default scenarios and MCAP log
 reading. Plotting lives in :mod:`gnc.plot` (needs matplotlib).
 
@@ -60,8 +63,15 @@ from ._gnc import (
     Cmg2Spe,
     DegradedCmgLaw,
     ErrorFilter,
+    ExplicitAllocator,
     Fsw,
     GimbalRateCommand,
+    MagneticUnloading,
+    Pwm,
+    ThrusterLayout,
+    UnloadingPlan,
+    allocate_explicit,
+    allocate_optimal,
     attitude_error,
     dcm_from_quat,
     euler312_from_quat,
@@ -96,9 +106,16 @@ __all__ = [
     "Cmg2Spe",
     "DegradedCmgLaw",
     "ErrorFilter",
+    "ExplicitAllocator",
     "Fsw",
     "GimbalRateCommand",
+    "MagneticUnloading",
+    "Pwm",
+    "ThrusterLayout",
+    "UnloadingPlan",
     "__version__",
+    "allocate_explicit",
+    "allocate_optimal",
     "attitude_error",
     "dcm_from_quat",
     "default_scenario",
@@ -331,9 +348,11 @@ def run(
     seed : int, optional
         Sensor-noise seed; overrides ``simulation.seed``.
     out_dir : str or os.PathLike, optional
-        When given, ``run.mcap`` (topics ``/truth/state``, ``/sensor/packet``,
-        ``/fsw/telemetry``, ``/actuator/state``, and ``/cmg/state`` with the CMG cluster)
-        and ``summary.json`` are written there.
+        When given, ``run.mcap`` (topics ``/truth/state``, ``/truth/attitude_error``,
+        ``/sensor/packet``, ``/fsw/telemetry``, ``/actuator/state``; ``/cmg/state`` with
+        the CMG cluster; ``/thrusters/command`` and ``/thrusters/state`` with thrusters;
+        ``/magnetic/state`` with magnetorquers — ``simulation.log_topics`` can select a
+        subset) and ``summary.json`` are written there.
 
     Returns
     -------

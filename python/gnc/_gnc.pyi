@@ -1,7 +1,7 @@
 """Type stubs of the native module ``gnc._gnc`` (Rust, pyo3; see python/src/)."""
 
 import os
-from typing import Any, Dict, Optional, Tuple, Union, final
+from typing import Any, Dict, List, Literal, Optional, Sequence, Tuple, Union, final
 
 import numpy as np
 import numpy.typing as npt
@@ -10,6 +10,9 @@ _F64 = npt.NDArray[np.float64]
 _Arr = npt.ArrayLike
 _Path = Union[str, "os.PathLike[str]"]
 _Vec3OrScalar = Union[float, npt.ArrayLike]
+_Mask = Optional[Union[Sequence[bool], npt.NDArray[np.bool_]]]
+_NullShift = Literal["along_positive", "min_propellant"]
+_Window = Optional[Tuple[float, float]]
 
 __all__ = [
     "quat_mul",
@@ -36,6 +39,13 @@ __all__ = [
     "Cmg2Spe",
     "GimbalRateCommand",
     "DegradedCmgLaw",
+    "ThrusterLayout",
+    "ExplicitAllocator",
+    "allocate_explicit",
+    "allocate_optimal",
+    "Pwm",
+    "MagneticUnloading",
+    "UnloadingPlan",
     "STATUS_ATTITUDE_INVALID",
     "STATUS_NAVIGATION_INVALID",
     "STATUS_LAW_INVALID",
@@ -241,6 +251,197 @@ class DegradedCmgLaw:
     def delta_sing(self) -> float: ...
     @property
     def lambda0(self) -> float: ...
+
+# Thrusters with PWM (SPEC §3). Thruster p = 1..8 at index p − 1; impulses in body axes.
+@final
+class ThrusterLayout:
+    EO_THRUST_N: float
+    EO_PERIOD_S: float
+    RV_THRUST_N: float
+    RV_PERIOD_S: float
+    def __new__(
+        cls, positions_body_m: _Arr, nozzle_dirs_body: _Arr, thrust_n: float
+    ) -> "ThrusterLayout": ...
+    @staticmethod
+    def eo_default() -> "ThrusterLayout": ...
+    @staticmethod
+    def rv_default(
+        alpha_deg: float = 20.0,
+        beta_deg: float = 30.0,
+        b_x_m: float = 1.2,
+        b_y_m: float = 1.0,
+        b_z_m: float = 0.9,
+    ) -> "ThrusterLayout": ...
+    @staticmethod
+    def rv_default_params() -> Dict[str, float]:
+        """Keys ``alpha_deg``, ``beta_deg``, ``b_x_m``, ``b_y_m``, ``b_z_m``."""
+        ...
+    @staticmethod
+    def box_symmetric(
+        b_x_m: float,
+        b_y_m: float,
+        b_z_m: float,
+        alpha_deg: float,
+        beta_deg: float,
+        thrust_n: float,
+    ) -> "ThrusterLayout": ...
+    @property
+    def positions_body_m(self) -> _F64:
+        """``ρ_p`` (8, 3), m."""
+        ...
+    @property
+    def nozzle_dirs_body(self) -> _F64:
+        """Unit ``e_p`` (8, 3); thrust is ``−P^m e_p``."""
+        ...
+    @property
+    def thrust_n(self) -> float: ...
+    @property
+    def rho_m(self) -> float: ...
+    @property
+    def equal_arms(self) -> bool: ...
+    @property
+    def positivity_margin(self) -> float: ...
+    def d_matrix(self) -> _F64:
+        """``D^e`` (6, 8), columns ``{−e_p ; −r_p × e_p}``."""
+        ...
+    def null_basis(self) -> _F64:
+        """``N`` (8, 2), column 0 the most positive unit null vector."""
+        ...
+    def positive_null_vector(self) -> _F64:
+        """``n`` (8,)."""
+        ...
+    def singular_values(self) -> _F64:
+        """(6,), descending."""
+        ...
+    def demand(self, impulse_force_body_ns: _Arr, impulse_torque_body_nms: _Arr) -> _F64:
+        """``t^p = {R^p/P^m ; M^p/(P^m ρ)}`` (6,), s."""
+        ...
+    def impulses(self, on_times_s: _Arr) -> Tuple[_F64, _F64]:
+        """``(R, M)``: ``Σ −P^m τ_p e_p`` (N·s), ``Σ ρ_p × (−P^m τ_p e_p)`` (N·m·s)."""
+        ...
+
+@final
+class ExplicitAllocator:
+    def __new__(
+        cls,
+        layout: ThrusterLayout,
+        period_s: float,
+        failed: _Mask = None,
+        null_shift: _NullShift = "along_positive",
+    ) -> "ExplicitAllocator": ...
+    def allocate(
+        self, impulse_force_body_ns: _Arr, impulse_torque_body_nms: _Arr
+    ) -> Dict[str, Any]:
+        """Keys: ``on_times_s`` (8,), ``scale``, ``residual_force_ns`` (3,),
+        ``residual_torque_nms`` (3,), ``propellant_time_s``, ``scaled``, ``unreachable``,
+        ``invalid_input``, ``lost_capability``."""
+        ...
+    def reachable(self, impulse_force_body_ns: _Arr, impulse_torque_body_nms: _Arr) -> bool: ...
+    def null_vector(self) -> _F64: ...
+    def d_matrix(self) -> _F64: ...
+    def pseudo_inverse(self) -> _F64:
+        """``(D^e)^#`` (8, 6)."""
+        ...
+    def capability(self) -> Dict[str, Any]:
+        """Keys: ``rank``, ``null_dim`` (int), ``positive_null``, ``full``, ``cone_exact``
+        (bool), ``margin`` (float), ``lost_subspace`` (k, 6), ``half_spaces`` (m, 6)."""
+        ...
+    @property
+    def layout(self) -> ThrusterLayout: ...
+    @property
+    def period_s(self) -> float: ...
+    @property
+    def failed(self) -> npt.NDArray[np.bool_]: ...
+    @property
+    def null_shift(self) -> str: ...
+
+def allocate_explicit(
+    layout: ThrusterLayout,
+    impulse_force_body_ns: _Arr,
+    impulse_torque_body_nms: _Arr,
+    period_s: float,
+    failed: _Mask = None,
+    null_shift: _NullShift = "along_positive",
+) -> Dict[str, Any]:
+    """Keys as :meth:`ExplicitAllocator.allocate`."""
+    ...
+
+def allocate_optimal(
+    layout: ThrusterLayout,
+    impulse_force_body_ns: _Arr,
+    impulse_torque_body_nms: _Arr,
+    period_s: float,
+    failed: _Mask = None,
+) -> Dict[str, Any]:
+    """Keys: ``on_times_s`` (8,), ``error_norm``, ``propellant_time_s``, ``feasible``,
+    ``residual_force_ns`` (3,), ``residual_torque_nms`` (3,), ``iterations``, ``stage2``
+    (``"equality"``, ``"unique"``, ``"band"``, ``"stage1_only"``), ``polished``,
+    ``solve_time_s``."""
+    ...
+
+@final
+class Pwm:
+    def __new__(cls, period_s: float, min_on_s: float = 0.0, delay_s: float = 0.0) -> "Pwm": ...
+    def on_time_s(self, v_s: float) -> float: ...
+    def window(self, t_r_s: float, v_s: float) -> _Window: ...
+    def windows(self, t_r_s: float, v_s: _Arr) -> List[_Window]: ...
+    def thrust_fraction(self, t_s: float, t_r_s: float, v_s: float) -> float: ...
+    @property
+    def period_s(self) -> float: ...
+    @property
+    def min_on_s(self) -> float: ...
+    @property
+    def delay_s(self) -> float: ...
+
+# Magnetic drive and momentum unloading (SPEC §4). Torque M^m = L^m × B, body axes.
+@final
+class MagneticUnloading:
+    KAPPA_THRUSTER_THRESHOLD: float
+    def __new__(
+        cls, dipole_max_am2: float, period_s: float, delay_s: float = 0.0
+    ) -> "MagneticUnloading": ...
+    def plan(self, h_excess_body_nms: _Arr, b_body_t: _Arr) -> "UnloadingPlan": ...
+    @property
+    def dipole_max_am2(self) -> float: ...
+    @property
+    def period_s(self) -> float: ...
+    @property
+    def delay_s(self) -> float: ...
+
+@final
+class UnloadingPlan:
+    @property
+    def kappa(self) -> float: ...
+    @property
+    def torque_impulse_nms(self) -> _F64: ...
+    @property
+    def torque_impulse_mag_nms(self) -> _F64: ...
+    @property
+    def torque_impulse_thr_nms(self) -> _F64: ...
+    @property
+    def use_thrusters(self) -> bool: ...
+    @property
+    def dipole_impulse_am2s(self) -> _F64: ...
+    @property
+    def signs(self) -> _F64: ...
+    @property
+    def on_times_s(self) -> _F64: ...
+    @property
+    def scale(self) -> float: ...
+    @property
+    def expected_torque_impulse_nms(self) -> _F64: ...
+    @property
+    def invalid_input(self) -> bool: ...
+    @property
+    def scaled(self) -> bool: ...
+    def thruster_demand_nms(self) -> _F64: ...
+    def dipole_level_am2(self) -> _F64: ...
+    def delivered_dipole_impulse_am2s(self) -> _F64: ...
+    def windows(self, t_r_s: float) -> List[_Window]:
+        """Three entries (body x, y, z): ``(t_on, t_off)`` or ``None``."""
+        ...
+    def dipole_at(self, t_s: float, t_r_s: float) -> _F64: ...
+    def as_dict(self) -> Dict[str, Any]: ...
 
 # Simulator.
 def run(

@@ -14,7 +14,16 @@ from typing import Any, Dict, Optional, Tuple, Union
 
 import numpy as np
 
-__all__ = ["attitude_error_series", "cmg_series", "plot_attitude_error", "plot_cmg"]
+__all__ = [
+    "attitude_error_series",
+    "cmg_series",
+    "dipole_series",
+    "plot_attitude_error",
+    "plot_cmg",
+    "plot_dipole",
+    "plot_thrusters",
+    "thruster_series",
+]
 
 PathLike = Union[str, "os.PathLike[str]"]
 
@@ -388,3 +397,347 @@ def plot_cmg(
         out.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(out, dpi=dpi, format="png")
     return out
+
+
+# --------------------------------------------------------------------------------------
+# MCAP topics of the propulsion runs (SPEC §3, §4)
+# --------------------------------------------------------------------------------------
+
+
+def _matplotlib():
+    try:
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+        from matplotlib.figure import Figure
+    except ImportError as exc:  # pragma: no cover - depends on the environment
+        raise ImportError("plotting needs matplotlib: pip install 'gnc[plot]'") from exc
+    return Figure, FigureCanvasAgg
+
+
+def _topic(
+    source: Union[Mapping, PathLike], topic: str, fields: Tuple[str, ...], what: str
+) -> Tuple[Mapping, Dict[str, Any]]:
+    """One topic's columns from an MCAP path, a read_mcap() dict or the topic dict itself."""
+    info: Dict[str, Any] = {}
+    if isinstance(source, Mapping):
+        if topic in source:
+            cols = source[topic]
+        elif all(k in source for k in fields):
+            cols = source
+        else:
+            raise ValueError(
+                f"source has no `{topic}` topic ({what}; keys: {sorted(map(str, source))})"
+            )
+    elif isinstance(source, (str, os.PathLike)):
+        from . import read_mcap
+
+        topics = read_mcap(source)
+        cols = topics.get(topic)
+        if cols is None:
+            raise ValueError(
+                f"{os.fspath(source)}: no `{topic}` topic in the MCAP file ({what}; "
+                f"topics: {sorted(topics)})"
+            )
+        info.update(_sidecar_info(source))
+    else:
+        raise TypeError(
+            "source must be an MCAP path or a gnc.read_mcap() result dict, "
+            f"got {type(source).__name__}"
+        )
+    missing = [k for k in fields if k not in cols]
+    if missing:
+        raise ValueError(f"`{topic}` lacks the fields {missing}")
+    return cols, info
+
+
+def _columns(cols: Mapping, spec: Dict[str, int], topic: str) -> Dict[str, np.ndarray]:
+    """Float64 columns reshaped to (n,) (width 0) or (n, width); lengths must agree."""
+    out: Dict[str, np.ndarray] = {}
+    for key, width in spec.items():
+        a = np.asarray(cols[key], dtype=np.float64)
+        out[key] = a.reshape(-1) if width == 0 else a.reshape(-1, width)
+    lengths = {k: len(v) for k, v in out.items()}
+    if len(set(lengths.values())) > 1:
+        raise ValueError(f"`{topic}` field lengths differ: {lengths}")
+    return out
+
+
+def _save(fig: Any, png_path: PathLike, dpi: int) -> Path:
+    out = Path(os.fspath(png_path))
+    if out.parent and not out.parent.exists():
+        out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=dpi, format="png")
+    return out
+
+
+def _runs(mask: np.ndarray) -> list:
+    """(start, stop) index pairs of the runs of True in a boolean array (stop exclusive)."""
+    m = np.concatenate([[False], np.asarray(mask, dtype=bool), [False]])
+    edges = np.flatnonzero(m[1:] != m[:-1])
+    return list(zip(edges[0::2], edges[1::2]))
+
+
+_THRUSTER_FIELDS = {
+    "t_s": 0,
+    "force_body_n": 3,
+    "torque_body_nm": 3,
+    "firing": 0,
+    "mass_kg": 0,
+    "semi_major_axis_m": 0,
+}
+
+
+def thruster_series(source: Union[Mapping, PathLike]) -> Dict[str, Any]:
+    """The realised thrust of a run (topic ``/thrusters/state``, SPEC §3).
+
+    Parameters
+    ----------
+    source : dict or str or os.PathLike
+        The path of a run's MCAP file (a ``summary.json`` beside it supplies the scenario
+        name and metrics), a :func:`gnc.read_mcap` result, or its ``/thrusters/state``
+        dict.
+
+    Returns
+    -------
+    dict
+        ``t_s`` (n,); ``force_body_n`` (n, 3) the total thrust ``R^e = Σ P_p`` (N, body
+        axes); ``torque_body_nm`` (n, 3) its moment about O (N·m); ``firing`` (n,) the
+        number of thrusters on; ``mass_kg`` (n,); ``semi_major_axis_m`` (n,) the
+        osculating semi-major axis; ``delta_a_m`` (n,) its change from the first sample;
+        ``info`` (``scenario`` and ``metrics`` when known).
+
+    Raises
+    ------
+    ValueError
+        The source has no ``/thrusters/state`` topic (a run without thrusters) or its
+        fields are missing or of different lengths.
+    """
+    cols, info = _topic(
+        source, "/thrusters/state", tuple(_THRUSTER_FIELDS), "a run without thrusters?"
+    )
+    out: Dict[str, Any] = _columns(cols, _THRUSTER_FIELDS, "/thrusters/state")
+    a = out["semi_major_axis_m"]
+    out["delta_a_m"] = a - a[0] if len(a) else a.copy()
+    out["info"] = info
+    return out
+
+
+def plot_thrusters(
+    source: Union[Mapping, PathLike],
+    png_path: PathLike,
+    title: Optional[str] = None,
+    t_range_s: Optional[Tuple[float, float]] = None,
+    dpi: int = 120,
+) -> Path:
+    """Plot the thrust of a run (SPEC §3, §8 — the content of EO figure 5) as a PNG.
+
+    Top: the components of the total thrust ``R^e = Σ_p P_p``, ``P_p = −p_p e_p`` (N, body
+    axes) against time, with the intervals where any thruster fires shaded. Bottom: the
+    change of the osculating semi-major axis ``a(t) − a(t_0)`` (m); a burn of impulse
+    ``Δv m`` along the velocity raises it by about ``2 a Δv / v``.
+
+    Parameters
+    ----------
+    source : dict or str or os.PathLike
+        A run's MCAP path (topic ``/thrusters/state``), a :func:`gnc.read_mcap` result, or
+        the topic dict.
+    png_path : str or os.PathLike
+        Output file (parent directories are created).
+    title : str, optional
+        Figure title; defaults to the scenario name.
+    t_range_s : tuple of (float, float), optional
+        Time window to show (e.g. one session); the whole run when omitted. ``Δa`` is
+        still measured from the first logged sample.
+    dpi : int, optional
+        Resolution (default 120).
+
+    Returns
+    -------
+    pathlib.Path
+        ``png_path``.
+
+    Raises
+    ------
+    ImportError
+        matplotlib (or, for a path, ``mcap``) is missing.
+    ValueError
+        The source lacks ``/thrusters/state``.
+    """
+    Figure, FigureCanvasAgg = _matplotlib()
+    s = thruster_series(source)
+    t, f, da, firing = s["t_s"], s["force_body_n"], s["delta_a_m"], s["firing"]
+    if t_range_s is not None:
+        t0, t1 = float(t_range_s[0]), float(t_range_s[1])
+        keep = (t >= t0) & (t <= t1)
+        t, f, da, firing = t[keep], f[keep], da[keep], firing[keep]
+
+    fig = Figure(figsize=(9.0, 6.5), constrained_layout=True)
+    FigureCanvasAgg(fig)
+    ax_f, ax_a = fig.subplots(2, 1, sharex=True)
+
+    for k, (label, color) in enumerate(
+        (("R_x", "tab:blue"), ("R_y", "tab:orange"), ("R_z", "tab:green"))
+    ):
+        ax_f.plot(t, f[:, k], lw=0.9, color=color, drawstyle="steps-post", label=label)
+    for ax in (ax_f, ax_a):
+        for n, (i, j) in enumerate(_runs(firing > 0)):
+            t_end = t[j] if j < len(t) else t[-1]
+            label = "firing" if n == 0 and ax is ax_f else None
+            ax.axvspan(t[i], t_end, color="0.85", lw=0, zorder=0, label=label)
+    ax_f.set_ylabel("thrust, body axes (N)")
+    ax_f.grid(True, alpha=0.3)
+    ax_f.legend(loc="upper right", fontsize="small", ncol=4)
+
+    ax_a.plot(t, da, lw=1.0, color="tab:purple", label="a − a(t₀)")
+    if len(da):
+        ax_a.set_title(f"final Δa: {da[-1]:.2f} m", fontsize="small", loc="left")
+    ax_a.set_ylabel("semi-major axis change (m)")
+    ax_a.set_xlabel("time (s)")
+    ax_a.grid(True, alpha=0.3)
+    ax_a.legend(loc="upper left", fontsize="small")
+
+    scen = s["info"].get("scenario") or "run"
+    fig.suptitle(title if title is not None else f"Thrusters (PWM) — {scen}")
+    return _save(fig, png_path, dpi)
+
+
+_MAGNETIC_FIELDS = {
+    "t_s": 0,
+    "dipole_body_am2": 3,
+    "b_body_t": 3,
+    "torque_body_nm": 3,
+    "kappa": 0,
+    "h_at_plan_body_nms": 3,
+    "on_times_s": 3,
+}
+
+
+def dipole_series(source: Union[Mapping, PathLike]) -> Dict[str, Any]:
+    """The magnetorquers of a run (topic ``/magnetic/state``, SPEC §4).
+
+    Parameters
+    ----------
+    source : dict or str or os.PathLike
+        The path of a run's MCAP file, a :func:`gnc.read_mcap` result, or its
+        ``/magnetic/state`` dict.
+
+    Returns
+    -------
+    dict
+        Per logged sample: ``t_s`` (n,), ``dipole_body_am2`` (n, 3) the dipole ``L^m``
+        (A·m²), ``b_body_t`` (n, 3) the induction (T), ``torque_body_nm`` (n, 3)
+        ``L^m × B`` (N·m), ``kappa`` (n,) of the last plan (NaN before the first),
+        ``h_at_plan_body_nms`` (n, 3) the momentum ``H_r^a`` the last plan unloads,
+        ``on_times_s`` (n, 3) its on-times. Per plan (one entry each time the plan
+        changes): ``plan_t_s`` (k,) the first sample with it, ``plan_kappa`` (k,),
+        ``plan_h_body_nms`` (k, 3), ``plan_on_times_s`` (k, 3). ``info`` (``scenario`` and
+        ``metrics`` when known).
+
+    Raises
+    ------
+    ValueError
+        The source has no ``/magnetic/state`` topic (a run without magnetorquers) or its
+        fields are missing or of different lengths.
+    """
+    cols, info = _topic(
+        source, "/magnetic/state", tuple(_MAGNETIC_FIELDS), "a run without magnetorquers?"
+    )
+    out: Dict[str, Any] = _columns(cols, _MAGNETIC_FIELDS, "/magnetic/state")
+    kappa, h, on = out["kappa"], out["h_at_plan_body_nms"], out["on_times_s"]
+    valid = np.isfinite(kappa)
+    changed = np.ones(len(kappa), dtype=bool)
+    if len(kappa) > 1:
+        same_h = np.all(h[1:] == h[:-1], axis=1)
+        same_on = np.all(on[1:] == on[:-1], axis=1)
+        both_nan = ~np.isfinite(kappa[1:]) & ~np.isfinite(kappa[:-1])
+        same_k = (kappa[1:] == kappa[:-1]) | both_nan
+        changed[1:] = ~(same_h & same_on & same_k)
+    first = valid & changed
+    out["plan_t_s"] = out["t_s"][first]
+    out["plan_kappa"] = kappa[first]
+    out["plan_h_body_nms"] = h[first]
+    out["plan_on_times_s"] = on[first]
+    out["info"] = info
+    return out
+
+
+def plot_dipole(
+    source: Union[Mapping, PathLike],
+    png_path: PathLike,
+    title: Optional[str] = None,
+    dpi: int = 120,
+) -> Path:
+    """Plot the magnetorquers of a run (SPEC §4, §9 — the content of EO figure 7) as a PNG.
+
+    Three panels against time: the dipole components ``l_i`` (A·m², body axes; each axis
+    at ``s_i l^m`` during its PWM window ``[t_r + T_zu^m, t_r + T_zu^m + τ_i)``); the
+    momentum ``|H_r^a|`` (N·m·s) each unloading plan works on, one point per plan; and
+    ``κ = ⟨b_r, m_r⟩`` of each plan with the thruster threshold ``|κ| = 1/2`` (SPEC §4:
+    below it the magnetorquers act alone).
+
+    Parameters
+    ----------
+    source : dict or str or os.PathLike
+        A run's MCAP path (topic ``/magnetic/state``), a :func:`gnc.read_mcap` result, or
+        the topic dict.
+    png_path : str or os.PathLike
+        Output file (parent directories are created).
+    title : str, optional
+        Figure title; defaults to the scenario name.
+    dpi : int, optional
+        Resolution (default 120).
+
+    Returns
+    -------
+    pathlib.Path
+        ``png_path``.
+
+    Raises
+    ------
+    ImportError
+        matplotlib (or, for a path, ``mcap``) is missing.
+    ValueError
+        The source lacks ``/magnetic/state``.
+    """
+    Figure, FigureCanvasAgg = _matplotlib()
+    s = dipole_series(source)
+    t, dip = s["t_s"], s["dipole_body_am2"]
+
+    fig = Figure(figsize=(9.0, 8.0), constrained_layout=True)
+    FigureCanvasAgg(fig)
+    ax_l, ax_h, ax_k = fig.subplots(3, 1, sharex=True)
+
+    for k, (label, color) in enumerate(
+        (("l_x", "tab:blue"), ("l_y", "tab:orange"), ("l_z", "tab:green"))
+    ):
+        ax_l.plot(t, dip[:, k], lw=0.8, color=color, drawstyle="steps-post", label=label)
+    ax_l.set_ylabel("dipole, body axes (A·m²)")
+    ax_l.grid(True, alpha=0.3)
+    ax_l.legend(loc="upper left", fontsize="small", ncol=3)
+
+    tp = s["plan_t_s"]
+    hn = np.linalg.norm(s["plan_h_body_nms"], axis=1) if len(tp) else np.zeros(0)
+    ax_h.plot(
+        tp, hn, lw=0.8, color="k", marker=".", ms=3, drawstyle="steps-post", label="|H^a| at plan"
+    )
+    if len(hn):
+        ax_h.set_title(
+            f"{len(tp)} plans; |H^a| first {hn[0]:.3g}, last {hn[-1]:.3g} N·m·s",
+            fontsize="small",
+            loc="left",
+        )
+    ax_h.set_ylabel("|H| at plans (N·m·s)")
+    ax_h.grid(True, alpha=0.3)
+    ax_h.legend(loc="upper right", fontsize="small")
+
+    ax_k.plot(tp, s["plan_kappa"], lw=0, color="tab:red", marker=".", ms=3, label="κ")
+    for y in (-0.5, 0.5):
+        ax_k.axhline(y, color="0.4", ls="--", lw=0.8)
+    ax_k.set_ylim(-1.05, 1.05)
+    ax_k.set_ylabel("κ = ⟨b, m⟩ (|κ| > ½: thrusters)")
+    ax_k.set_xlabel("time (s)")
+    ax_k.grid(True, alpha=0.3)
+    ax_k.legend(loc="upper right", fontsize="small")
+
+    scen = s["info"].get("scenario") or "run"
+    fig.suptitle(title if title is not None else f"Magnetic unloading — {scen}")
+    return _save(fig, png_path, dpi)

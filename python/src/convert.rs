@@ -108,6 +108,64 @@ pub fn gimbals(obj: &Bound<'_, PyAny>, name: &str, finite: Finite) -> PyResult<[
     }
 }
 
+/// Eight 3-vectors (one per thruster, `p = 1..8` as rows `0..8`) from an array-like of
+/// shape `(8, 3)`, finite.
+pub fn rows8x3(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<[Vec3; 8]> {
+    let v = read(obj, name, &[8, 3], Finite::Required)?;
+    let mut out = [Vec3::zeros(); 8];
+    for (slot, row) in out.iter_mut().zip(v.chunks_exact(3)) {
+        *slot = Vec3::from_column_slice(row);
+    }
+    Ok(out)
+}
+
+/// Eight values (one per thruster) from an array-like of shape `(8,)`.
+pub fn vec8(obj: &Bound<'_, PyAny>, name: &str, finite: Finite) -> PyResult<[f64; 8]> {
+    let v = read(obj, name, &[8], finite)?;
+    let mut out = [0.0; 8];
+    out.copy_from_slice(&v);
+    Ok(out)
+}
+
+/// An optional mask of eight booleans (`None` → all `false`): a sequence or numpy array of
+/// 8 `bool` / `numpy.bool_` values.
+pub fn mask8(obj: Option<&Bound<'_, PyAny>>, name: &str) -> PyResult<[bool; 8]> {
+    let Some(obj) = obj.filter(|o| !o.is_none()) else {
+        return Ok([false; 8]);
+    };
+    let bad = |why: String| {
+        PyValueError::new_err(format!(
+            "argument `{name}`: expected None or 8 booleans (one per thruster, True = failed \
+             off); {why}"
+        ))
+    };
+    let items: Vec<Bound<'_, PyAny>> = obj
+        .try_iter()
+        .map_err(|_| bad(format!("got a non-sequence of type {}", type_name(obj))))?
+        .collect::<PyResult<_>>()?;
+    if items.len() != 8 {
+        return Err(bad(format!("got {} entries", items.len())));
+    }
+    let mut out = [false; 8];
+    for (k, (slot, item)) in out.iter_mut().zip(items.iter()).enumerate() {
+        *slot = item.extract::<bool>().map_err(|_| {
+            bad(format!(
+                "entry {k} is {} of type {}",
+                item.repr().map(|r| r.to_string()).unwrap_or_default(),
+                type_name(item)
+            ))
+        })?;
+    }
+    Ok(out)
+}
+
+fn type_name(obj: &Bound<'_, PyAny>) -> String {
+    obj.get_type()
+        .name()
+        .map(|n| n.to_string())
+        .unwrap_or_else(|_| "?".to_string())
+}
+
 /// A 3×3 matrix from an array-like of shape `(3, 3)` (rows).
 pub fn mat3(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Mat3> {
     let v = read(obj, name, &[3, 3], Finite::Required)?;
@@ -136,6 +194,11 @@ pub fn mat3_out<'py>(py: Python<'py>, m: &Mat3) -> Bound<'py, PyArray2<f64>> {
         .map(|(i, j)| m[(i, j)])
         .collect();
     rows_out(py, rows, 3)
+}
+
+/// `ndarray(8, 3)` of eight 3-vectors (rows).
+pub fn rows8x3_out<'py>(py: Python<'py>, v: &[Vec3; 8]) -> Bound<'py, PyArray2<f64>> {
+    rows_out(py, v.iter().flat_map(|r| [r.x, r.y, r.z]).collect(), 3)
 }
 
 /// `ndarray(n, width)` from row-major values (`values.len()` must be a multiple of `width`).

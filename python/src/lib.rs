@@ -3,9 +3,10 @@
 //! The native module `gnc._gnc`: every `gnc_core::attitude` function on numpy float64
 //! arrays (shape-checked; misuse raises `ValueError` naming the argument and the expected
 //! shape), the error filter, the digital attitude law, the flight executive and the 2-SPE
-//! CMG cluster (geometry, explicit law, envelope, command, three-CMG law) as classes, and
-//! the scenario runner with the GIL released. The pure-Python package `gnc` wraps it
-//! (`python/gnc/`).
+//! CMG cluster (geometry, explicit law, envelope, command, three-CMG law), the eight PWM
+//! thrusters (layout, explicit and optimal allocation, PWM) and the magnetic unloading law
+//! as classes, and the scenario runner with the GIL released. The pure-Python package
+//! `gnc` wraps it (`python/gnc/`).
 //!
 //! Conventions as in `gnc-core`: quaternions scalar first `(λ0, λ1, λ2, λ3)`, Hamilton
 //! product, `Λ` = body in inertial, `C(Λ)` maps inertial to body components, SI units with
@@ -17,7 +18,9 @@ mod attitude;
 mod classes;
 mod cmg;
 mod convert;
+mod magnetic;
 mod simulate;
+mod thrusters;
 
 /// Native core of the ``gnc`` package: gnc-core attitude functions and laws on numpy
 /// arrays, and the sim scenario runner. Use it through ``import gnc``.
@@ -48,6 +51,13 @@ fn _gnc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<cmg::PyCmg2Spe>()?;
     m.add_class::<cmg::PyGimbalRateCommand>()?;
     m.add_class::<cmg::PyDegradedCmgLaw>()?;
+    m.add_class::<thrusters::PyThrusterLayout>()?;
+    m.add_class::<thrusters::PyExplicitAllocator>()?;
+    m.add_class::<thrusters::PyPwm>()?;
+    m.add_function(wrap_pyfunction!(thrusters::allocate_explicit, m)?)?;
+    m.add_function(wrap_pyfunction!(thrusters::allocate_optimal, m)?)?;
+    m.add_class::<magnetic::PyMagneticUnloading>()?;
+    m.add_class::<magnetic::PyUnloadingPlan>()?;
     m.add("STATUS_ATTITUDE_INVALID", FswStatus::ATTITUDE_INVALID)?;
     m.add("STATUS_NAVIGATION_INVALID", FswStatus::NAVIGATION_INVALID)?;
     m.add("STATUS_LAW_INVALID", FswStatus::LAW_INVALID)?;
