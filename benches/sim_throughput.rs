@@ -59,5 +59,27 @@ fn bench_peer(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench_rtf, bench_peer);
+/// The clarabel reference allocator (issue 4 goal: ≤ 60 µs per solve) on the EO layout:
+/// one `allocate` = 2–3 conic solves (impulse error, then propellant).
+fn bench_optimal_allocation(c: &mut Criterion) {
+    use gnc_core::Vec3;
+    use gnc_core::thrusters::ThrusterLayout;
+    use sim::analysis::optimal_allocation::OptimalAllocator;
+    let layout = ThrusterLayout::eo_default().unwrap();
+    let mut opt = OptimalAllocator::new(
+        &layout.d_matrix(),
+        layout.thrust_n(),
+        layout.rho_m(),
+        32.0,
+        [false; 8],
+    )
+    .unwrap();
+    let force = Vec3::new(1.2, 0.3, -0.2);
+    let torque = Vec3::new(0.01, -0.02, 0.005);
+    c.bench_function("optimal_allocation_clarabel_eo", |b| {
+        b.iter(|| opt.allocate(&force, &torque).unwrap().propellant_time_s)
+    });
+}
+
+criterion_group!(benches, bench_rtf, bench_peer, bench_optimal_allocation);
 criterion_main!(benches);
