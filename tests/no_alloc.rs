@@ -143,3 +143,60 @@ fn fsw_with_cmgs_does_not_allocate() {
     });
     assert_eq!(n, 0, "gnc-core allocated {n} times");
 }
+
+#[test]
+fn thruster_and_magnetic_laws_do_not_allocate() {
+    use gnc_core::fsw::{
+        BurnSession, Propulsion, PropulsionParams, ThrusterConfig, UnloadingConfig,
+    };
+    use gnc_core::thrusters::ThrusterLayout;
+    let layout = ThrusterLayout::eo_default().unwrap();
+    let params = PropulsionParams {
+        thrusters: Some(ThrusterConfig {
+            layout,
+            period_s: 32.0,
+            min_on_s: 0.1,
+            delay_s: 0.0,
+            failed: [false; 8],
+        }),
+        burns: [
+            Some(BurnSession {
+                start_s: 64.0,
+                periods: 11,
+                impulse_ns: 41.0,
+            }),
+            None,
+            None,
+            None,
+        ],
+        unloading: Some(UnloadingConfig {
+            dipole_max_am2: 50.0,
+            period_s: 32.0,
+            delay_s: 0.25,
+            start_s: 0.0,
+            stop_s: 1e9,
+            h_target_body_nms: Vec3::zeros(),
+        }),
+    };
+    let ((), n) = counted(|| {
+        let mut prop = Propulsion::new(&params).unwrap();
+        let mut sum = 0.0;
+        for s in 0..8_000u32 {
+            let t = f64::from(s) * 0.125;
+            let packet = SensorPacket {
+                t_s: t,
+                q_body_eci: Quat::new(0.9, 0.1, 0.2, 0.3).normalize(),
+                r_eci_m: Vec3::new(6.978e6, 0.0, 0.0),
+                v_eci_m_s: Vec3::new(0.0, 7.56e3, 0.0),
+                h_body_nms: Vec3::new(2.5, 0.4, 0.8),
+                b_body_t: Vec3::new(12e-6, -25e-6, 18e-6),
+                ..SensorPacket::default()
+            };
+            let out = std::hint::black_box(prop.step(&packet));
+            sum += out.thruster.map_or(0.0, |c| c.allocation.propellant_time_s);
+            sum += out.dipole.map_or(0.0, |d| d.plan.on_times_s[0]);
+        }
+        std::hint::black_box(sum);
+    });
+    assert_eq!(n, 0, "gnc-core allocated {n} times");
+}
