@@ -3,7 +3,7 @@
 //!
 //! Crash behaviour. Each chunk is assembled in memory and reaches the file in one write when
 //! it closes (past [`CHUNK_SIZE`] bytes of uncompressed messages, or on [`McapLog::flush`]);
-//! the file never holds a chunk with a placeholder header. A run that dies without running
+//! the file never holds a chunk with a provisional (later patched) header. A run that dies without running
 //! destructors (SIGKILL, abort) therefore leaves: the header, every closed chunk, perhaps part
 //! of the small index records that follow a chunk, and no summary, footer or end magic. It
 //! loses the messages of the open chunk only. On such a file `mcap::MessageStream` yields
@@ -117,7 +117,7 @@ impl McapLog {
             .compression(Some(mcap::Compression::Zstd))
             .chunk_size(Some(CHUNK_SIZE))
             // Assemble each chunk in memory and write it whole: the file never holds a
-            // half-written chunk with a placeholder header.
+            // half-written chunk with a provisional (later patched) header.
             .disable_seeking(true)
             // Single-threaded zstd: deterministic bytes, no worker threads per log.
             .compression_threads(0)
