@@ -3,8 +3,11 @@
 pub mod load;
 pub mod locate;
 pub mod metrics;
+pub mod propagate;
+mod propulsion_setup;
 pub mod runner;
 pub mod schema;
+pub mod summary;
 pub mod topics;
 pub mod validate;
 

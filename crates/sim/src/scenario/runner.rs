@@ -5,19 +5,22 @@
 //! truth, `Fsw::step` runs and its held command applies over `[t_s, t_s + T_q)`, which the
 //! RK4 integrator covers with whole steps: every control instant is a step boundary.
 use super::metrics::ErrorStats;
-use super::schema::{Actuator, CmgConfig, GravityModel, Scenario, ThrusterLayoutChoice};
+use super::propagate::propagate_frame;
+use super::propulsion_setup::{OrbitStats, build_propulsion, semi_major_axis};
+use super::schema::{Actuator, CmgConfig, GravityModel, Scenario};
+pub use super::summary::{
+    AttitudeMetrics, CmgMetrics, PropulsionMetrics, RunOutput, Series, Summary,
+};
 use super::topics::{
     ActuatorMsg, AttErrMsg, Channels, CmgMsg, FswMsg, MagneticMsg, SensorMsg, ThrusterCmdMsg,
     ThrusterStateMsg, TruthMsg,
 };
 use super::validate::inertia_matrix;
 use crate::SimError;
-use crate::dynamics::{Loads, RigidBody, RigidState, rk4_step};
+use crate::dynamics::{Loads, RigidBody, RigidState};
 use crate::env::magnetic_dipole::dipole_field_eci_t;
 use crate::env::{Gravity, J2_EGM96, MU_EARTH_M3_S2, R_EARTH_EQ_M, circular_orbit_state};
 use crate::hardware::cmg_cluster::CmgHardware;
-use crate::hardware::magnetorquer::Magnetorquers;
-use crate::hardware::thruster_bank::ThrusterBank;
 use crate::hardware::{AttitudeSensor, SensorNoise};
 use crate::log::mcap_log::McapLog;
 use gnc_core::attitude::{attitude_error, dcm_from_quat, euler312_from_quat, quat_from_euler312};
@@ -25,13 +28,10 @@ use gnc_core::cmg::envelope::{envelope_ratio, gimbal_angles_on_surface};
 use gnc_core::cmg::{CmgActuator, CmgActuatorParams, Gimbals};
 use gnc_core::control::AttitudeLawParams;
 use gnc_core::fsw::{
-    BurnSession, DipoleCommand, Fsw, FswParams, IdealTorque, Propulsion, PropulsionParams,
-    SensorPacket, Telemetry, ThrusterCommand, ThrusterConfig, UnloadingConfig,
+    DipoleCommand, Fsw, FswParams, IdealTorque, SensorPacket, Telemetry, ThrusterCommand,
 };
 use gnc_core::guidance::{AttitudeGuidance, OrbitalHold, SlewParams};
-use gnc_core::thrusters::ThrusterLayout;
 use gnc_core::{Quat, Vec3};
-use serde::Serialize;
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -53,123 +53,6 @@ pub struct RunOptions<'a> {
     pub progress: Option<Box<dyn FnMut(f64) + 'a>>,
     /// Keep the logged samples in memory ([`Series`]).
     pub record_series: bool,
-}
-
-/// Figures of merit of an attitude run.
-#[derive(Clone, Debug, Serialize, PartialEq)]
-pub struct AttitudeMetrics {
-    /// Statistics start here (s).
-    pub settle_after_s: f64,
-    /// RMS of the true error angle after settling (arcsec).
-    pub att_err_rms_arcsec: f64,
-    /// Maximum of the true error angle after settling (arcsec).
-    pub att_err_max_arcsec: f64,
-    /// RMS per 3-1-2 axis (roll, yaw, pitch) after settling (arcsec).
-    pub att_err_rms_axis_arcsec: [f64; 3],
-    /// Time the error angle last exceeded 60″ (s), NaN if never.
-    pub last_above_60_arcsec_s: f64,
-    /// Largest commanded torque component over the run (N·m).
-    pub max_torque_cmd_nm: f64,
-    /// Actuator momentum at the end (N·m·s, body axes).
-    pub final_h_body_nms: [f64; 3],
-    /// Minor frames with a non-nominal FSW status.
-    pub flagged_frames: u64,
-    /// CMG figures (absent with the ideal actuator).
-    pub cmg: Option<CmgMetrics>,
-    /// Thruster and unloading figures (absent without them).
-    pub propulsion: Option<PropulsionMetrics>,
-}
-
-/// Figures of merit of thrusters and magnetorquers over the run.
-#[derive(Clone, Debug, Serialize, PartialEq)]
-pub struct PropulsionMetrics {
-    /// Osculating semi-major axis at the start and the end (m).
-    pub semi_major_axis_start_m: f64,
-    pub semi_major_axis_end_m: f64,
-    /// Propellant used (kg).
-    pub propellant_kg: f64,
-    /// Thruster commands issued and how many were scaled to fit the period.
-    pub thruster_commands: u64,
-    pub scaled_commands: u64,
-    /// Σ |R^p| demanded (N·s).
-    pub demanded_force_impulse_ns: f64,
-    /// Unloading periods planned, and how many had |κ| > 1/2.
-    pub unloading_periods: u64,
-    pub kappa_above_half_periods: u64,
-    /// |H| at the first and the last unloading plan (N·m·s).
-    pub h_norm_first_plan_nms: f64,
-    pub h_norm_last_plan_nms: f64,
-    /// Largest increase of |H| over a period planned with |κ| ≤ 1/2 (N·m·s; ≤ 0: never).
-    pub max_h_norm_increase_nms: f64,
-}
-
-/// Figures of merit of the CMG cluster over the run.
-#[derive(Clone, Debug, Serialize, PartialEq)]
-pub struct CmgMetrics {
-    /// `max |f_ρ(β)|` over the run, after the first control period.
-    pub max_abs_f_rho: f64,
-    /// `|f_ρ(β)|` at the end.
-    pub final_abs_f_rho: f64,
-    /// Smallest `min(|sin(β2 − β1)|, |sin(β3 − β4)|)` over the run.
-    pub min_pair_det: f64,
-    /// Largest envelope usage `|h_x|/max|h_x|` (1 = boundary).
-    pub max_envelope_ratio: f64,
-    /// Largest gimbal-rate command (rad/s).
-    pub max_rate_cmd_rad_s: f64,
-    /// Control instants with a saturated or near-singular command.
-    pub limited_control_frames: u64,
-}
-
-/// What a run reports (also written as `summary.json`).
-#[derive(Clone, Debug, Serialize, PartialEq)]
-pub struct Summary {
-    /// Scenario name.
-    pub scenario: String,
-    /// Noise seed used.
-    pub seed: u64,
-    /// Simulated time reached (s).
-    pub sim_time_s: f64,
-    /// Wall-clock time of the run (s).
-    pub wall_time_s: f64,
-    /// `sim_time_s / wall_time_s`.
-    pub real_time_factor: f64,
-    /// True when stopped early.
-    pub interrupted: bool,
-    /// Minor frames executed.
-    pub frames: u64,
-    /// MCAP messages written (0 without a log).
-    pub messages_logged: u64,
-    /// The MCAP file, if any.
-    pub mcap_path: Option<String>,
-    /// Attitude metrics.
-    pub metrics: AttitudeMetrics,
-}
-
-/// Logged samples kept in memory (one row per logging instant).
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Series {
-    pub t_s: Vec<f64>,
-    pub att_err_euler312_arcsec: Vec<[f64; 3]>,
-    pub att_err_angle_arcsec: Vec<f64>,
-    pub omega_body_rad_s: Vec<[f64; 3]>,
-    pub q_body_eci: Vec<[f64; 4]>,
-    pub h_body_nms: Vec<[f64; 3]>,
-    pub torque_cmd_body_nm: Vec<[f64; 3]>,
-    pub eps_f_rad: Vec<[f64; 3]>,
-    pub status: Vec<u16>,
-    /// CMG gimbal angles (empty without CMGs).
-    pub beta_rad: Vec<[f64; 4]>,
-    /// CMG gimbal-rate commands (empty without CMGs).
-    pub gimbal_rate_cmd_rad_s: Vec<[f64; 4]>,
-    /// `f_ρ(β)` (empty without CMGs).
-    pub f_rho: Vec<f64>,
-}
-
-/// Result of a run.
-#[derive(Clone, Debug)]
-pub struct RunOutput {
-    pub summary: Summary,
-    pub series: Series,
 }
 
 fn arr3(v: &Vec3) -> [f64; 3] {
@@ -299,160 +182,6 @@ fn cmg_params(c: &CmgConfig) -> CmgActuatorParams {
         delta_sing: c.delta_sing,
         lambda0: c.lambda0,
     }
-}
-
-/// On/off actuators whose window edges split the integration steps.
-#[derive(Default)]
-pub(crate) struct Pulses {
-    pub thrusters: Option<ThrusterBank>,
-    pub magnetorquers: Option<Magnetorquers>,
-}
-
-/// Integrates `[t, t + T_q)` with RK4 steps of at most `h`, stopping exactly at every
-/// thruster and magnetorquer window edge; loads are constant inside each segment.
-fn propagate_frame(
-    body: &RigidBody,
-    x0: &RigidState,
-    base: &Loads,
-    pulses: &Pulses,
-    t_s: f64,
-    t_q_s: f64,
-    h_max_s: f64,
-    epoch_unix_s: f64,
-) -> RigidState {
-    let t_end = t_s + t_q_s;
-    // At most 2 edges per thruster and per magnetorquer axis, plus the frame end: no heap.
-    let mut cuts = [0.0_f64; 2 * 8 + 2 * 3 + 1];
-    let mut n_cuts = 0;
-    let thr = pulses.thrusters.iter().flat_map(|b| b.edges_in(t_s, t_end));
-    let mag = pulses
-        .magnetorquers
-        .iter()
-        .flat_map(|m| m.edges_in(t_s, t_end));
-    for e in thr.chain(mag).chain(std::iter::once(t_end)) {
-        if let Some(slot) = cuts.get_mut(n_cuts) {
-            *slot = e;
-            n_cuts += 1;
-        }
-    }
-    let cuts = &mut cuts[..n_cuts];
-    cuts.sort_by(f64::total_cmp);
-    let mut x = *x0;
-    let mut t0 = t_s;
-    for &te in cuts.iter() {
-        let seg = te - t0;
-        if seg <= 1e-12 {
-            continue;
-        }
-        let mid = t0 + 0.5 * seg;
-        let mut loads = *base;
-        if let Some(b) = &pulses.thrusters {
-            let l = b.loads_at(mid);
-            loads.force_body_n += l.force_body_n;
-            loads.torque_ext_body_nm += l.torque_body_nm;
-            loads.mass_flow_kg_s += l.mass_flow_kg_s;
-        }
-        if let Some(m) = &pulses.magnetorquers {
-            // B at the segment start (it changes by ~1e-3 per second in LEO).
-            let b_eci = dipole_field_eci_t(&x.r_eci_m, epoch_unix_s + t0);
-            let b_body = dcm_from_quat(&x.q_body_eci) * b_eci;
-            loads.torque_ext_body_nm += m.torque_at(mid, &b_body);
-        }
-        let n = (seg / h_max_s - 1e-9).ceil().max(1.0);
-        let step = seg / n;
-        for _ in 0..n as u64 {
-            x = rk4_step(body, &x, &loads, step);
-        }
-        t0 = te;
-    }
-    x
-}
-
-/// Orbit and propulsion bookkeeping of a run.
-#[derive(Default)]
-struct OrbitStats {
-    sma_start_m: f64,
-    commands: u64,
-    scaled_commands: u64,
-    demanded_impulse_ns: f64,
-    dipole_periods: u64,
-    kappa_above_half: u64,
-    /// (|H|, κ) at each unloading plan.
-    h_norm_at_plans: Vec<(f64, f64)>,
-}
-
-/// Osculating semi-major axis from vis-viva (point-mass μ).
-fn semi_major_axis(x: &RigidState) -> f64 {
-    let r = x.r_eci_m.norm();
-    1.0 / (2.0 / r - x.v_eci_m_s.norm_squared() / MU_EARTH_M3_S2)
-}
-
-/// The propulsion executive and its hardware, when the scenario fits thrusters or
-/// magnetorquers.
-fn build_propulsion(s: &Scenario) -> Result<(Option<Propulsion>, Pulses), SimError> {
-    let mut pulses = Pulses::default();
-    let thrusters = match &s.thrusters {
-        Some(t) => {
-            let layout = match t.layout {
-                ThrusterLayoutChoice::Eo => ThrusterLayout::eo_default()?,
-                ThrusterLayoutChoice::Rv => {
-                    let (a, b, bx, by, bz) = ThrusterLayout::rv_default_params();
-                    ThrusterLayout::rv_default(a, b, bx, by, bz)?
-                }
-            };
-            let mut failed = [false; 8];
-            for f in &t.failed {
-                failed[usize::from(*f) - 1] = true;
-            }
-            pulses.thrusters = Some(ThrusterBank {
-                positions_body_m: *layout.positions_body_m(),
-                nozzle_dirs_body: *layout.nozzle_dirs_body(),
-                thrust_n: layout.thrust_n(),
-                isp_m_s: t.isp_m_s,
-                failed,
-                windows: [None; 8],
-            });
-            Some(ThrusterConfig {
-                layout,
-                period_s: t.period_s,
-                min_on_s: t.min_on_s,
-                delay_s: t.delay_s,
-                failed,
-            })
-        }
-        None => None,
-    };
-    let mut burns = [None; 4];
-    for (slot, b) in burns.iter_mut().zip(&s.burns) {
-        *slot = Some(BurnSession {
-            start_s: b.start_s,
-            periods: b.periods,
-            impulse_ns: b.impulse_ns,
-        });
-    }
-    let unloading = s.magnetorquers.as_ref().map(|m| {
-        pulses.magnetorquers = Some(Magnetorquers {
-            dipole_max_am2: m.dipole_max_am2,
-            windows: [None; 3],
-        });
-        UnloadingConfig {
-            dipole_max_am2: m.dipole_max_am2,
-            period_s: m.period_s,
-            delay_s: m.delay_s,
-            start_s: m.start_s,
-            stop_s: m.stop_s.unwrap_or(f64::INFINITY),
-            h_target_body_nms: Vec3::from(m.h_target_body_nms),
-        }
-    });
-    if thrusters.is_none() && unloading.is_none() {
-        return Ok((None, pulses));
-    }
-    let p = Propulsion::new(&PropulsionParams {
-        thrusters,
-        burns,
-        unloading,
-    })?;
-    Ok((Some(p), pulses))
 }
 
 /// Running CMG statistics.
