@@ -98,5 +98,10 @@ fn magnetic_unloading_reduces_the_cluster_momentum() {
         (p.h_norm_first_plan_nms - (2.5f64 * 2.5 + 0.16 + 0.64).sqrt()).abs() < 0.05,
         "{p:?}"
     );
-    assert!(out.summary.metrics.att_err_max_arcsec < 30.0);
+    // The planned L × B is fed forward into the attitude law: the hold stays at the noise level.
+    let m = &out.summary.metrics;
+    assert!(
+        m.att_err_rms_arcsec < 3.0 && m.att_err_max_arcsec < 10.0,
+        "{m:?}"
+    );
 }

@@ -71,6 +71,7 @@ pub struct Fsw<A: TorqueActuator> {
     last_m_tilde: Vec3,
     last_torque_required: Vec3,
     filter_primed: bool,
+    torque_ext_est: Vec3,
 }
 
 /// `n = T_u / T_q` when it is an integer in `1..=10_000` (to 1e-9 relative).
@@ -110,6 +111,7 @@ impl<A: TorqueActuator> Fsw<A> {
             last_m_tilde: Vec3::zeros(),
             last_torque_required: Vec3::zeros(),
             filter_primed: false,
+            torque_ext_est: Vec3::zeros(),
         })
     }
 
@@ -126,6 +128,17 @@ impl<A: TorqueActuator> Fsw<A> {
     /// The guidance programme.
     pub fn guidance(&self) -> &AttitudeGuidance {
         &self.guidance
+    }
+
+    /// Feed-forward of a known external torque (N·m, body axes) over the coming control
+    /// period, e.g. the planned magnetorquer `L × B` or thruster moments: the actuator is
+    /// asked for `M^g − M_ext`. A non-finite value is ignored (zero is used).
+    pub fn set_torque_feedforward(&mut self, torque_ext_body_nm: &Vec3) {
+        self.torque_ext_est = if finite::vec3(torque_ext_body_nm) {
+            *torque_ext_body_nm
+        } else {
+            Vec3::zeros()
+        };
     }
 
     /// Mutable access to the actuator (e.g. to report a failure).
@@ -204,8 +217,11 @@ impl<A: TorqueActuator> Fsw<A> {
             match law_out {
                 Some(out) => {
                     self.last_m_tilde = out.m_tilde_rad_s2;
-                    self.last_torque_required = out.torque_body_nm;
-                    self.held = self.actuator.command(&out.torque_body_nm, packet);
+                    // J ω̇ = M^g + M_ext − ω × G: the actuator supplies the law's torque
+                    // less the external torque the flight software expects.
+                    let required = out.torque_body_nm - self.torque_ext_est;
+                    self.last_torque_required = required;
+                    self.held = self.actuator.command(&required, packet);
                 }
                 None => {
                     if measured.is_some() {

@@ -116,6 +116,8 @@ pub struct Propulsion {
     unloading: Option<MagneticUnloading>,
     thrusters_free_at_s: f64,
     next_dipole_period: u64,
+    last_thruster: Option<ThrusterCommand>,
+    last_dipole: Option<DipoleCommand>,
 }
 
 fn period_index(t_s: f64, start_s: f64, period_s: f64) -> f64 {
@@ -179,7 +181,49 @@ impl Propulsion {
             unloading,
             thrusters_free_at_s: f64::NEG_INFINITY,
             next_dipole_period: 0,
+            last_thruster: None,
+            last_dipole: None,
         })
+    }
+
+    /// Mean torque of the commanded windows over `[t0, t1)` (N·m, body axes): the
+    /// magnetorquers' `L × B` with the measured field `b_body_t` and the thrusters'
+    /// `Σ ρ_p × P_p`, each weighted by the fraction of `[t0, t1)` its window covers. The
+    /// attitude executive takes it as feed-forward for the coming control period.
+    pub fn mean_torque_body_nm(&self, t0_s: f64, t1_s: f64, b_body_t: &Vec3) -> Vec3 {
+        let len = t1_s - t0_s;
+        if !(len > 0.0 && len.is_finite()) {
+            return Vec3::zeros();
+        }
+        let frac = |a: f64, b: f64| ((b.min(t1_s) - a.max(t0_s)) / len).max(0.0);
+        let mut m = Vec3::zeros();
+        if let (Some(d), Some(cfg)) = (&self.last_dipole, &self.params.unloading) {
+            let mut l = Vec3::zeros();
+            for (axis, w) in [Vec3::x(), Vec3::y(), Vec3::z()]
+                .iter()
+                .zip(d.windows.iter())
+            {
+                if let Some((a, b, s)) = w {
+                    l += axis * (s * cfg.dipole_max_am2 * frac(*a, *b));
+                }
+            }
+            m += l.cross(b_body_t);
+        }
+        if let (Some(c), Some(cfg)) = (&self.last_thruster, &self.params.thrusters) {
+            let lay = &cfg.layout;
+            let arms = lay
+                .positions_body_m()
+                .iter()
+                .zip(lay.nozzle_dirs_body().iter());
+            for ((w, failed), (rho, e)) in c.windows.iter().zip(cfg.failed.iter()).zip(arms) {
+                if let Some((a, b)) = w
+                    && !failed
+                {
+                    m += rho.cross(&(-e * lay.thrust_n())) * frac(*a, *b);
+                }
+            }
+        }
+        if finite::vec3(&m) { m } else { Vec3::zeros() }
     }
 
     /// One minor frame at `packet.t_s`.
@@ -221,6 +265,7 @@ impl Propulsion {
                     plan,
                     windows,
                 });
+                self.last_dipole = out.dipole;
             }
         }
 
@@ -258,8 +303,52 @@ impl Propulsion {
                     allocation,
                     windows,
                 });
+                self.last_thruster = out.thruster;
             }
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Quat;
+
+    #[test]
+    fn mean_torque_is_the_window_fraction_of_l_cross_b() {
+        // One unloading period at t = 0: the plan's windows start at the delay; over the
+        // first control period [0, 0.25) an axis whose window opens at 0.1 s covers 60 %.
+        let params = PropulsionParams {
+            thrusters: None,
+            burns: [None; 4],
+            unloading: Some(UnloadingConfig {
+                dipole_max_am2: 50.0,
+                period_s: 32.0,
+                delay_s: 0.1,
+                start_s: 0.0,
+                stop_s: 1e9,
+                h_target_body_nms: Vec3::zeros(),
+            }),
+        };
+        let mut p = Propulsion::new(&params).unwrap();
+        let b = Vec3::new(10e-6, -20e-6, 30e-6);
+        let packet = SensorPacket {
+            q_body_eci: Quat::identity(),
+            h_body_nms: Vec3::new(2.5, 0.4, 0.8),
+            b_body_t: b,
+            ..SensorPacket::default()
+        };
+        let d = p.step(&packet).dipole.unwrap();
+        // Hand value: every axis that is on (on-time ≥ 0.15 s) contributes s_i l^m e_i × B · 0.6.
+        let mut l = Vec3::zeros();
+        for i in 0..3 {
+            if d.plan.on_times_s[i] >= 0.15 {
+                l[i] = d.plan.signs[i] * 50.0 * 0.6;
+            }
+        }
+        let m = p.mean_torque_body_nm(0.0, 0.25, &b);
+        assert!((m - l.cross(&b)).norm() < 1e-15, "{m} vs {}", l.cross(&b));
+        assert!(m.norm() > 0.0);
     }
 }

@@ -145,6 +145,13 @@ struct FrameOut {
 }
 
 impl FlightApp {
+    fn set_torque_feedforward(&mut self, m: &Vec3) {
+        match self {
+            FlightApp::Ideal(f) => f.set_torque_feedforward(m),
+            FlightApp::Cmg(f) => f.set_torque_feedforward(m),
+        }
+    }
+
     fn step(&mut self, packet: &SensorPacket) -> FrameOut {
         match self {
             FlightApp::Ideal(f) => {
@@ -349,7 +356,6 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
             Vec3::zeros()
         };
         let packet = sensor.measure(t, &x, &h_total, &b_body);
-        let out = app.step(&packet);
         if let Some(p) = propulsion.as_mut() {
             let po = p.step(&packet);
             if let (Some(cmd), Some(bank)) = (po.thruster, pulses.thrusters.as_mut()) {
@@ -372,7 +378,11 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
                     .push((packet.h_body_nms.norm(), cmd.plan.kappa));
                 last_plan = Some(cmd);
             }
+            // Feed-forward of the torque the windows will apply over the coming control period.
+            let m_ff = p.mean_torque_body_nm(t, t + s.fsw.t_u_s, &packet.b_body_t);
+            app.set_torque_feedforward(&m_ff);
         }
+        let out = app.step(&packet);
         frames += 1;
         let tm = out.telemetry;
         if !tm.status.nominal() {
