@@ -7,16 +7,27 @@ fn bench_rtf(c: &mut Criterion) {
     let mut sc = parse_toml(DEFAULT_SCENARIO_TOML, "default").unwrap();
     sc.simulation.duration_s = 300.0;
     sc.metrics.settle_after_s = 200.0;
-    let dir = std::env::temp_dir().join("gnc-bench-rtf");
-    let mut g = c.benchmark_group("eo_attitude_hold_300s");
-    g.sample_size(20);
+    bench_log_variants(c, "eo_attitude_hold_300s", &sc, "gnc-bench-rtf", 20);
+}
+
+/// One benchmark group running `sc` without a log and with its MCAP log.
+fn bench_log_variants(
+    c: &mut Criterion,
+    group: &str,
+    sc: &sim::scenario::Scenario,
+    tmp: &str,
+    samples: usize,
+) {
+    let dir = std::env::temp_dir().join(tmp);
+    let mut g = c.benchmark_group(group);
+    g.sample_size(samples);
     g.bench_function("no_log", |b| {
-        b.iter(|| run(&sc, RunOptions::default()).unwrap().summary.sim_time_s)
+        b.iter(|| run(sc, RunOptions::default()).unwrap().summary.sim_time_s)
     });
     g.bench_function("mcap_log", |b| {
         b.iter(|| {
             run(
-                &sc,
+                sc,
                 RunOptions {
                     out_dir: Some(dir.clone()),
                     ..Default::default()
@@ -36,27 +47,7 @@ fn bench_peer(c: &mut Criterion) {
     let path =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/bench_attitude_cmg.toml");
     let sc = sim::scenario::load_file(&path).unwrap();
-    let dir = std::env::temp_dir().join("gnc-bench-peer");
-    let mut g = c.benchmark_group("bench_attitude_cmg_5800s");
-    g.sample_size(10);
-    g.bench_function("mcap_log", |b| {
-        b.iter(|| {
-            run(
-                &sc,
-                RunOptions {
-                    out_dir: Some(dir.clone()),
-                    ..Default::default()
-                },
-            )
-            .unwrap()
-            .summary
-            .sim_time_s
-        })
-    });
-    g.bench_function("no_log", |b| {
-        b.iter(|| run(&sc, RunOptions::default()).unwrap().summary.sim_time_s)
-    });
-    g.finish();
+    bench_log_variants(c, "bench_attitude_cmg_5800s", &sc, "gnc-bench-peer", 10);
 }
 
 /// The clarabel reference allocator (issue 4 goal: ≤ 60 µs per solve) on the EO layout:

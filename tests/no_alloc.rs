@@ -38,6 +38,20 @@ fn counted<R>(f: impl FnOnce() -> R) -> (R, u64) {
     (r, ALLOCS.with(Cell::get) - before)
 }
 
+/// A packet on a circular equatorial orbit (r = 6978 km, n = 1.1e-3 rad/s) at `t_s`.
+fn orbit_packet(t_s: f64, q_body_eci: Quat) -> SensorPacket {
+    let (s, c) = (1.1e-3 * t_s).sin_cos();
+    SensorPacket {
+        t_s,
+        q_body_eci,
+        omega_body_rad_s: Vec3::new(0.0, 0.0, 1.1e-3),
+        r_eci_m: Vec3::new(6.978e6 * c, 6.978e6 * s, 0.0),
+        v_eci_m_s: Vec3::new(-7.56e3 * s, 7.56e3 * c, 0.0),
+        h_body_nms: Vec3::new(0.1, 0.2, 0.3),
+        ..SensorPacket::default()
+    }
+}
+
 #[test]
 fn the_counter_sees_an_allocation() {
     // The instrument works: a Vec allocates once.
@@ -64,28 +78,14 @@ fn fsw_and_attitude_functions_do_not_allocate() {
             q = quat_propagate(&q, &Vec3::new(1e-3, -2e-3, 5e-4), 0.125);
             let sigma = mrp_from_quat(&q);
             sum += euler312_from_quat(&quat_from_mrp(&sigma)).x;
-            let packet = SensorPacket {
-                t_s: t,
-                q_body_eci: if s % 977 == 0 {
+            let packet = orbit_packet(
+                t,
+                if s % 977 == 0 {
                     Quat::new(f64::NAN, 0.0, 0.0, 0.0)
                 } else {
                     q
                 },
-                omega_body_rad_s: Vec3::new(0.0, 0.0, 1.1e-3),
-                r_eci_m: Vec3::new(
-                    6.978e6 * (1.1e-3 * t).cos(),
-                    6.978e6 * (1.1e-3 * t).sin(),
-                    0.0,
-                ),
-                v_eci_m_s: Vec3::new(
-                    -7.56e3 * (1.1e-3 * t).sin(),
-                    7.56e3 * (1.1e-3 * t).cos(),
-                    0.0,
-                ),
-                h_body_nms: Vec3::new(0.1, 0.2, 0.3),
-                gimbal_angles_rad: [0.0; 4],
-                b_body_t: Vec3::zeros(),
-            };
+            );
             sum += std::hint::black_box(fsw.step(&packet)).command.x;
         }
         std::hint::black_box(sum);
@@ -120,22 +120,8 @@ fn fsw_with_cmgs_does_not_allocate() {
                 fsw.actuator_mut().set_failed(Some(2));
             }
             let packet = SensorPacket {
-                t_s: t,
-                q_body_eci: Quat::new(0.9, 0.1, 0.2, 0.3).normalize(),
-                omega_body_rad_s: Vec3::new(0.0, 0.0, 1.1e-3),
-                r_eci_m: Vec3::new(
-                    6.978e6 * (1.1e-3 * t).cos(),
-                    6.978e6 * (1.1e-3 * t).sin(),
-                    0.0,
-                ),
-                v_eci_m_s: Vec3::new(
-                    -7.56e3 * (1.1e-3 * t).sin(),
-                    7.56e3 * (1.1e-3 * t).cos(),
-                    0.0,
-                ),
-                h_body_nms: Vec3::new(0.1, 0.2, 0.3),
                 gimbal_angles_rad: [0.3, 2.5, -0.2, 2.8],
-                b_body_t: Vec3::zeros(),
+                ..orbit_packet(t, Quat::new(0.9, 0.1, 0.2, 0.3).normalize())
             };
             sum += std::hint::black_box(fsw.step(&packet)).command[0];
         }

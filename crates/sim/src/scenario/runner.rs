@@ -420,8 +420,8 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
                 let ct = fsw.actuator().telemetry();
                 let u = out.loads.gimbal_rate_cmd_rad_s;
                 let rates = hw.rates(&x.beta_rate_rad_s, &u);
-                let h_c = hw.cluster.r_body_cluster().transpose()
-                    * hw.momentum_body_nms(&x.beta_rad)
+                // The rotors' share of `h_total` (computed above), normalised, cluster axes.
+                let h_c = hw.cluster.r_body_cluster().transpose() * (h_total - x.h_body_nms)
                     / hw.cluster.h_g_nms();
                 let hl = &ct.health;
                 let env = envelope_ratio(&h_c);
