@@ -514,3 +514,5 @@ def mcap_schemas(path: PathLike) -> Dict[str, Dict[str, Any]]:
     """
     _, schemas = _scan_mcap(path)
     return schemas
+
+from . import env  # noqa: E402  (gnc.env: environment models)

@@ -456,3 +456,11 @@ def run_file(
 def default_scenario_json() -> str: ...
 def load_scenario_file(path: _Path) -> str: ...
 def validate_scenario_json(scenario_json: str, source_name: str = "<dict>") -> str: ...
+
+# --- env: frames ---
+# --- env: gravity ---
+# --- env: ephemeris ---
+# --- env: atmosphere ---
+# --- env: surface ---
+# --- env: geomag ---
+# --- env: orbit ---

@@ -18,6 +18,7 @@ mod attitude;
 mod classes;
 mod cmg;
 mod convert;
+mod env;
 mod magnetic;
 mod simulate;
 mod thrusters;
@@ -63,6 +64,8 @@ fn _gnc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("STATUS_LAW_INVALID", FswStatus::LAW_INVALID)?;
     m.add("STATUS_ACTUATOR_LIMITED", FswStatus::ACTUATOR_LIMITED)?;
     m.add("STATUS_SAFE_COMMAND", FswStatus::SAFE_COMMAND)?;
+
+    env::register(m)?;
 
     m.add_function(wrap_pyfunction!(simulate::run, m)?)?;
     m.add_function(wrap_pyfunction!(simulate::run_file, m)?)?;
