@@ -23,7 +23,7 @@ step "cargo test (unit, integration, doc tests)"
 cargo test --no-fail-fast
 
 step "criterion benches, once each (--test mode)"
-cargo bench --bench core_laws --bench sim_throughput -- --test
+cargo bench --bench core_laws --bench sim_throughput --bench env_models --bench orbit_propagation -- --test
 
 step "Python: .venv, wheel, pytest"
 if [ ! -x .venv/bin/python ]; then python3 -m venv .venv; fi
