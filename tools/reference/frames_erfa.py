@@ -1,0 +1,151 @@
+"""Reference values for `sim::env::frames` from ERFA (pyerfa, the BSD-licensed clone of the
+IAU SOFA library). Run offline:
+
+    /tmp/refenv/bin/pip install pyerfa
+    /tmp/refenv/bin/python tools/reference/frames_erfa.py
+
+writes crates/sim/tests/data/frames_erfa.json. Dates are UTC, 1980-2050, seeded.
+
+Per date:
+  jd_utc / jd_tt / jd_ut1  two-part Julian dates (eraDtf2d, eraUtctai, eraTaitt, eraUtcut1)
+  era      eraEra00(UT1)
+  gmst06   eraGmst06(UT1, TT)
+  gst06a   eraGst06a (IAU 2006/2000A, for the "what 2000B costs" comparison)
+  gst06b   eraGst06(UT1, TT, rnpb_B): ERA - EO with the 2000B nutation (+ the IAU 2006
+           P03 adjustments of eraNut06a) - the 2000B equivalent of eraGst06a
+  pnm06a   eraPnm06a (GCRS -> true of date, 2000A)
+  pnm06b   eraPn06 fed with eraNut00b (+P03 adjustments) - 2000B equivalent
+  pnm00b   eraPnm00b (IAU 2000 precession + 2000B)
+  c2t06a   eraC2t06a(TT, UT1, xp, yp)
+  c2t06b   eraC2teqx(pnm06b, gst06b, eraPom00(xp, yp, eraSp00)) - 2000B equivalent
+  c2t06b_noeop  the same with dut1 = xp = yp = 0
+  ecm06    eraEcm06 (GCRS -> mean ecliptic & equinox of date)
+  nut00b   (dpsi, deps) of eraNut00b
+"""
+import json
+import pathlib
+
+import erfa
+import numpy as np
+
+OUT = pathlib.Path(__file__).resolve().parents[2] / "crates/sim/tests/data/frames_erfa.json"
+MAS = np.pi / 180.0 / 3600.0e3
+
+
+def matrix(m):
+    return [list(map(float, row)) for row in m]
+
+
+def dates(rng, n):
+    out = []
+    # fixed dates first: J2000 noon, the EO epoch (SPEC §8), a leap-second day, the ends
+    fixed = [
+        (2000, 1, 1, 12, 0, 0.0),
+        (2015, 1, 22, 8, 0, 0.0),
+        (2016, 12, 31, 23, 59, 59.5),
+        (2017, 1, 1, 0, 0, 0.0),
+        (1980, 1, 1, 0, 0, 0.0),
+        (2050, 12, 31, 23, 0, 0.0),
+    ]
+    out.extend(fixed)
+    while len(out) < n:
+        y = int(rng.integers(1980, 2051))
+        mo = int(rng.integers(1, 13))
+        d = int(rng.integers(1, 29))
+        h = int(rng.integers(0, 24))
+        mi = int(rng.integers(0, 60))
+        s = round(float(rng.uniform(0.0, 59.999)), 3)
+        out.append((y, mo, d, h, mi, s))
+    return out
+
+
+def epoch_row(rng, y, mo, d, h, mi, s):
+    dut1 = float(rng.uniform(-0.9, 0.9))
+    xp = float(rng.uniform(-0.5, 0.5)) * np.pi / 180 / 3600
+    yp = float(rng.uniform(-0.5, 0.5)) * np.pi / 180 / 3600
+    u1, u2 = erfa.dtf2d("UTC", y, mo, d, h, mi, s)
+    a1, a2 = erfa.utctai(u1, u2)
+    t1, t2 = erfa.taitt(a1, a2)
+    b1, b2 = erfa.utcut1(u1, u2, dut1)
+    z1, z2 = erfa.utcut1(u1, u2, 0.0)
+
+    t = ((t1 - 2451545.0) + t2) / 36525.0
+    dp, de = erfa.nut00b(t1, t2)
+    fj2 = -2.7774e-6 * t
+    dp6 = dp + dp * (0.4697e-6 + fj2)
+    de6 = de + de * fj2
+    _, _, _, _, _, rnpb_b = erfa.pn06(t1, t2, dp6, de6)
+    gst_b = erfa.gst06(b1, b2, t1, t2, rnpb_b)
+    gst_b0 = erfa.gst06(z1, z2, t1, t2, rnpb_b)
+    rpom = erfa.pom00(xp, yp, erfa.sp00(t1, t2))
+    c2t_b = erfa.c2teqx(rnpb_b, gst_b, rpom)
+    c2t_b0 = erfa.c2teqx(rnpb_b, gst_b0, erfa.pom00(0.0, 0.0, erfa.sp00(t1, t2)))
+    iso = f"{y:04d}-{mo:02d}-{d:02d}T{h:02d}:{mi:02d}:{s:06.3f}Z"
+    return {
+        "utc": iso,
+        "dut1_s": dut1,
+        "xp_rad": xp,
+        "yp_rad": yp,
+        "jd_utc": [float(u1), float(u2)],
+        "jd_tt": [float(t1), float(t2)],
+        "jd_ut1": [float(b1), float(b2)],
+        "era": float(erfa.era00(b1, b2)),
+        "gmst06": float(erfa.gmst06(b1, b2, t1, t2)),
+        "gmst06_noeop": float(erfa.gmst06(z1, z2, t1, t2)),
+        "gst06a": float(erfa.gst06a(b1, b2, t1, t2)),
+        "gst06b": float(gst_b),
+        "nut00b": [float(dp), float(de)],
+        "pnm06a": matrix(erfa.pnm06a(t1, t2)),
+        "pnm06b": matrix(rnpb_b),
+        "pnm00b": matrix(erfa.pnm00b(t1, t2)),
+        "c2t06a": matrix(erfa.c2t06a(t1, t2, b1, b2, xp, yp)),
+        "c2t06b": matrix(c2t_b),
+        "c2t06b_noeop": matrix(c2t_b0),
+        "ecm06": matrix(erfa.ecm06(t1, t2)),
+    }
+
+
+def geodetic_rows(rng, n):
+    rows = []
+    # WGS84 = ellipsoid 1 in ERFA
+    for _ in range(n):
+        lat = float(rng.uniform(-np.pi / 2, np.pi / 2))
+        lon = float(rng.uniform(-np.pi, np.pi))
+        # heights 1 m .. 5e7 m (beyond GEO); 5 % negative, down to -10 km
+        if rng.uniform() > 0.05:
+            alt = float(10 ** rng.uniform(0, 7.7))
+        else:
+            alt = -float(10 ** rng.uniform(0, 4))
+        xyz = erfa.gd2gc(1, lon, lat, alt)
+        lon2, lat2, alt2 = erfa.gc2gd(1, xyz)
+        rows.append({
+            "lat_rad": lat, "lon_rad": lon, "alt_m": alt,
+            "r_itrf_m": [float(v) for v in xyz],
+            "gc2gd": [float(lat2), float(lon2), float(alt2)],
+        })
+    return rows
+
+
+def main():
+    rng = np.random.default_rng(20260513)
+    epochs = [epoch_row(rng, *d) for d in dates(rng, 64)]
+    geo = geodetic_rows(rng, 400)
+    doc = {
+        "source": f"pyerfa {erfa.__version__} (ERFA {erfa.version.erfa_version}), "
+                  "generated by tools/reference/frames_erfa.py",
+        "epochs": epochs,
+        "geodetic_wgs84": geo,
+    }
+    OUT.write_text(json.dumps(doc, indent=1))
+    # what 2000B costs against 2000A, for the report
+    worst = 0.0
+    for e in epochs:
+        a = np.array(e["c2t06a"])
+        b = np.array(e["c2t06b"])
+        worst = max(worst, np.abs(a - b).max())
+    print(f"wrote {OUT}: {len(epochs)} epochs, {len(geo)} positions; "
+          f"max |c2t06a - c2t06b| = {worst / MAS:.3f} mas")
+
+
+if __name__ == "__main__":
+    main()
