@@ -1,7 +1,78 @@
-//! (being written: 10-day SSO propagation, side by side with satkit — issue 5)
+//! 10-day propagation of the SSO of SPEC §8 with EGM96 8×8 + Sun + Moon + NRLMSISE-00 drag
+//! (C_d A/m = 0.11 m²/kg) + SRP (C_r A/m = 0.06 m²/kg), side by side with satkit 0.24.1
+//! (`tools/reference/orbit_satkit_bench.py` times satkit on the same orbit).
+//!
+//! "Same accuracy": satkit at its default 1e-8 tolerances is 137 m off its own 1e-13 run
+//! after 10 days (same force switches); the bench runs DOP853 at `rtol = 1e-10`,
+//! `atol = 1e-4`, whose 10-day error against our `rtol = 1e-13` run is printed once before
+//! timing (and must be at least as small).
 use criterion::{Criterion, criterion_group, criterion_main};
+use nalgebra::Vector3;
+use sim::env::frames::parse_utc;
+use sim::env::orbit::{Dop853Options, ForceModel, ForceOptions, propagate};
+use std::hint::black_box;
 
-fn all(_c: &mut Criterion) {}
+const TEN_DAYS_S: f64 = 10.0 * 86_400.0;
 
-criterion_group!(benches, all);
+fn sso() -> (Vector3<f64>, Vector3<f64>) {
+    let (gm, r) = (3.986_004_415e14, 6_378_137.0 + 600e3);
+    let (inc, raan) = (97.8f64.to_radians(), 331.36f64.to_radians());
+    let v = (gm / r).sqrt();
+    let p = Vector3::new(raan.cos(), raan.sin(), 0.0);
+    let q = Vector3::new(-raan.sin() * inc.cos(), raan.cos() * inc.cos(), inc.sin());
+    (p * r, q * v)
+}
+
+fn options(rtol: f64, atol: f64) -> ForceOptions {
+    let mut o = ForceOptions::from_json(&serde_json::json!({
+        "degree": 8, "order": 8, "sun": true, "moon": true,
+        "drag": {"cd_a_over_m": 0.11}, "srp": {"cr_a_over_m": 0.06},
+        "space_weather": {"f107": 150, "f107a": 150, "ap": 4},
+    }))
+    .expect("options");
+    o.integrator = Dop853Options {
+        rtol,
+        atol,
+        ..Dop853Options::default()
+    };
+    o
+}
+
+/// End state after 10 days (one output row at the end).
+fn run(opts: &ForceOptions) -> ([f64; 6], u64) {
+    let epoch = parse_utc("epoch", "2015-01-22T08:00:00Z").expect("epoch");
+    let (r0, v0) = sso();
+    let mut model = ForceModel::new(opts, epoch).expect("model");
+    let out = propagate(
+        &mut model,
+        &r0,
+        &v0,
+        TEN_DAYS_S,
+        TEN_DAYS_S,
+        &mut [],
+        opts.integrator,
+    )
+    .expect("propagation");
+    (out.states[out.states.len() - 1], out.stats.evaluations)
+}
+
+fn bench(c: &mut Criterion) {
+    let bench_opts = options(1e-10, 1e-4);
+    let (tight, _) = run(&options(1e-13, 1e-7));
+    let (y, evals) = run(&bench_opts);
+    let err = ((y[0] - tight[0]).powi(2) + (y[1] - tight[1]).powi(2) + (y[2] - tight[2]).powi(2))
+        .sqrt();
+    println!(
+        "orbit 10-day SSO (rtol 1e-10): {evals} evaluations, |Δr| vs rtol 1e-13 = {err:.3} m \
+         (satkit 1e-8: 137 m)"
+    );
+    let mut g = c.benchmark_group("orbit");
+    g.sample_size(10);
+    g.bench_function("sso_10_days_8x8_sun_moon_drag_srp", |b| {
+        b.iter(|| black_box(run(black_box(&bench_opts))))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, bench);
 criterion_main!(benches);

@@ -458,9 +458,149 @@ def load_scenario_file(path: _Path) -> str: ...
 def validate_scenario_json(scenario_json: str, source_name: str = "<dict>") -> str: ...
 
 # --- env: frames ---
+def env_gcrf_to_itrf(
+    utc_iso: str, dut1_s: float = 0.0, xp_rad: float = 0.0, yp_rad: float = 0.0
+) -> _F64:
+    """GCRF -> ITRF rotation (3, 3), r_itrf = M @ r_gcrf; IAU 2006/2000B, equinox based,
+    < 1 mas from eraC2t06a. dut1_s in [-1, 1] s, xp_rad/yp_rad in ±9.7e-6 rad; zero
+    defaults cost ≈ |dut1| × 465 m/s and ≈ 10 m at the surface. ValueError on bad input."""
+    ...
+def env_gmst(utc_iso: str, dut1_s: float = 0.0) -> float:
+    """Greenwich mean sidereal time (rad, [0, 2π)), IAU 2006."""
+    ...
+def env_gast(utc_iso: str, dut1_s: float = 0.0) -> float:
+    """Greenwich apparent sidereal time (rad, [0, 2π)), IAU 2006 + 2000B equation of the
+    equinoxes."""
+    ...
+def env_geodetic_to_itrf(lat_deg: float, lon_deg: float, alt_m: float) -> _F64:
+    """ITRF position (m), shape (3,), of a WGS84 geodetic point; lat_deg in [-90, 90]."""
+    ...
+def env_itrf_to_geodetic(r_itrf_m: _Arr) -> Tuple[float, float, float]:
+    """WGS84 (lat_deg, lon_deg, alt_m) of an ITRF position (m), closed form, valid
+    everywhere (centre of the Earth to beyond GEO)."""
+    ...
 # --- env: gravity ---
 # --- env: ephemeris ---
+def env_sun_position_gcrf(utc_iso: str) -> _F64:
+    """Geometric geocentric Sun position in GCRF (m), shape (3,); truncated VSOP87A, 2.1″
+    max vs DE421 (1950–2050). ValueError on an unparseable date or one outside 1900–2100."""
+    ...
+def env_moon_position_gcrf(utc_iso: str) -> _F64:
+    """Geometric geocentric Moon position in GCRF (m), shape (3,); Meeus ch. 47, 12.3″ max
+    vs DE421 (1950–2050). ValueError on an unparseable date or one outside 1900–2100."""
+    ...
 # --- env: atmosphere ---
+def env_nrlmsise00_density(
+    utc_iso: str,
+    lat_deg: float,
+    lon_deg: float,
+    alt_m: float,
+    f107: float = 150.0,
+    f107a: float = 150.0,
+    ap: float = 4.0,
+) -> float:
+    """NRLMSISE-00 total mass density (kg/m³) at a geodetic position; ValueError naming
+    the argument on bad input (lat in [-90, 90] deg, alt in [0, 1e6] m, F10.7 and F10.7a in
+    [50, 400] sfu, Ap in [0, 400])."""
+    ...
+def env_exponential_density(alt_m: float) -> float:
+    """Vallado (2013) table 8-4 exponential-model density (kg/m³), alt in [0, 1e6] m."""
+    ...
 # --- env: surface ---
+def env_shadow_fraction(r_sat_m: npt.ArrayLike, r_sun_m: npt.ArrayLike) -> float:
+    """Conical Earth shadow (Montenbruck & Gill §3.4.2): fraction of the solar disc seen,
+    1 sunlit, 0 umbra. Geocentric positions (m, same axes), shape (3,); ValueError on a
+    wrong shape, NaN, or the Sun within its radius of the satellite."""
+    ...
+def env_shadow_function(r_sat_m: npt.ArrayLike, r_sun_m: npt.ArrayLike) -> float:
+    """Penumbra event function c − (a + b) (rad): > 0 sunlit, < 0 in shadow, 0 at eclipse
+    entry/exit."""
+    ...
+def env_umbra_function(r_sat_m: npt.ArrayLike, r_sun_m: npt.ArrayLike) -> float:
+    """Umbra event function c − (b − a) (rad): < 0 in the umbra, 0 at total-eclipse
+    entry/exit."""
+    ...
+class env_PlateModel:
+    """Body plates (one-sided) + Sun-tracking panels (two-sided) + drag coefficient.
+    plates: dicts with area_m2, normal_body, centre_of_pressure_body_m, specular, diffuse;
+    panels: dicts with area_m2, axis_body, reference_normal_body,
+    centre_of_pressure_body_m, specular, diffuse; cd in (0, 10]."""
+    def __init__(
+        self,
+        plates: Sequence[Dict[str, Any]],
+        panels: Optional[Sequence[Dict[str, Any]]] = None,
+        cd: float = 2.2,
+    ) -> None: ...
+    @staticmethod
+    def eo_default() -> "env_PlateModel":
+        """EO: 2.0 × 1.6 × 1.4 m box bus and two 25 m² panels about body y, cd 2.2."""
+        ...
+    @property
+    def cd(self) -> float: ...
+    @property
+    def total_area_m2(self) -> float: ...
+    def projected_area_m2(self, dir_body: npt.ArrayLike, sun_dir_body: npt.ArrayLike) -> float: ...
+    def panel_normals_body(self, sun_dir_body: npt.ArrayLike) -> _F64: ...
+def env_drag_force_torque(
+    v_rel_body_m_s: npt.ArrayLike,
+    rho_kg_m3: float,
+    sun_dir_body: npt.ArrayLike,
+    com_body_m: Optional[npt.ArrayLike] = None,
+    model: Optional[env_PlateModel] = None,
+) -> Tuple[_F64, _F64]:
+    """Flat-plate drag force (N) and torque about the com (N·m), body axes; EO model by
+    default. ValueError on a wrong shape, NaN or a negative density."""
+    ...
+def env_srp_force_torque(
+    sun_from_sat_body_m: npt.ArrayLike,
+    shadow_fraction: float,
+    com_body_m: Optional[npt.ArrayLike] = None,
+    model: Optional[env_PlateModel] = None,
+) -> Tuple[_F64, _F64]:
+    """Flat-plate SRP force (N) and torque about the com (N·m), body axes, pressure
+    ν·1367/c·(1 AU/d)²; EO model by default. ValueError on bad input."""
+    ...
+def env_atmosphere_relative_velocity(r_gcrf_m: npt.ArrayLike, v_gcrf_m_s: npt.ArrayLike) -> _F64:
+    """v − ω_E × r (m/s), ω_E = 7.292115e-5 rad/s about GCRF z."""
+    ...
+def env_cannonball_drag_acceleration(
+    rho_kg_m3: float, v_rel_m_s: npt.ArrayLike, cd_a_over_m_m2_kg: float
+) -> _F64:
+    """−½ ρ (C_d A/m) |v_rel| v_rel (m/s²)."""
+    ...
+def env_cannonball_srp_acceleration(
+    r_sat_m: npt.ArrayLike, r_sun_m: npt.ArrayLike, cr_a_over_m_m2_kg: float, shadow_fraction: float
+) -> _F64:
+    """ν P₀ (AU/d)² (C_r A/m) (r_sat − r_sun)/d (m/s²), P₀ = 1367/c N/m²."""
+    ...
 # --- env: geomag ---
+def env_igrf_ned(utc_iso: str, lat_deg: float, lon_deg: float, alt_m: float) -> _F64:
+    """IGRF-14 field (north, east, down) in nT at a geodetic WGS84 position; ValueError
+    naming the argument on bad input (date in [1900-01-01, 2030-01-01] UTC, lat in
+    [-90, 90] deg, alt >= -1000 m)."""
+    ...
+def env_igrf_itrf(utc_iso: str, r_itrf_m: npt.ArrayLike) -> _F64:
+    """IGRF-14 field in Earth-fixed (ITRF) axes, tesla, at r_itrf_m (m, shape (3,));
+    ValueError on a date outside [1900-01-01, 2030-01-01] UTC, a non-finite entry or a
+    position more than 1 km below the ellipsoid."""
+    ...
 # --- env: orbit ---
+def env_propagate(
+    r0_m: _Arr,
+    v0_m_s: _Arr,
+    epoch_utc_iso: str,
+    duration_s: float,
+    output_step_s: float,
+    forces: dict[str, Any] | None = None,
+    constants: dict[str, float] | None = None,
+) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+def env_osculating_elements(
+    r_m: _Arr, v_m_s: _Arr, mu_m3_s2: float = 3.986004415e14
+) -> dict[str, float]: ...
+def env_mean_elements(
+    r_m: _Arr,
+    v_m_s: _Arr,
+    mu_m3_s2: float = 3.986004415e14,
+    re_m: float = 6378136.3,
+    j2: float = 1.0826266835531513e-3,
+) -> dict[str, float]: ...
