@@ -15,7 +15,7 @@ use std::hint::black_box;
 const TEN_DAYS_S: f64 = 10.0 * 86_400.0;
 
 fn sso() -> (Vector3<f64>, Vector3<f64>) {
-    let (gm, r) = (3.986_004_415e14, 6_378_137.0 + 600e3);
+    let (gm, r): (f64, f64) = (3.986_004_415e14, 6_378_137.0 + 600e3);
     let (inc, raan) = (97.8f64.to_radians(), 331.36f64.to_radians());
     let v = (gm / r).sqrt();
     let p = Vector3::new(raan.cos(), raan.sin(), 0.0);
@@ -60,8 +60,8 @@ fn bench(c: &mut Criterion) {
     let bench_opts = options(1e-10, 1e-4);
     let (tight, _) = run(&options(1e-13, 1e-7));
     let (y, evals) = run(&bench_opts);
-    let err = ((y[0] - tight[0]).powi(2) + (y[1] - tight[1]).powi(2) + (y[2] - tight[2]).powi(2))
-        .sqrt();
+    let err =
+        ((y[0] - tight[0]).powi(2) + (y[1] - tight[1]).powi(2) + (y[2] - tight[2]).powi(2)).sqrt();
     println!(
         "orbit 10-day SSO (rtol 1e-10): {evals} evaluations, |Δr| vs rtol 1e-13 = {err:.3} m \
          (satkit 1e-8: 137 m)"

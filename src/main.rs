@@ -39,6 +39,51 @@ enum Command {
         /// Scenario TOML file.
         scenario: PathBuf,
     },
+    /// Propagate an orbit scenario (e.g. scenarios/eo_orbit_decay.toml) with the full
+    /// force model → DIR/run.mcap (/orbit/state, /orbit/elements, /orbit/events,
+    /// /orbit/accelerations) and DIR/summary.json.
+    Propagate {
+        /// Orbit scenario TOML file.
+        file: PathBuf,
+        /// Output directory [default: out/<scenario name>].
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+}
+
+fn propagate(file: &std::path::Path, out: Option<&std::path::Path>) -> Result<(), String> {
+    let s = sim::env::orbit::run_orbit_scenario(file, out)?;
+    let count = |k: &str| s.events.iter().filter(|(n, _)| n == k).count();
+    let first_drop = s
+        .events
+        .iter()
+        .find(|(n, _)| n == "altitude_below")
+        .map_or_else(|| "-".to_string(), |(_, t)| format!("{:.1} h", t / 3600.0));
+    let rows = [
+        ("scenario", s.name.clone()),
+        ("rows", s.rows.to_string()),
+        (
+            "mean altitude rate",
+            format!("{:.2} m/day", s.mean_altitude_rate_m_day),
+        ),
+        (
+            "mean node rate",
+            format!("{:.4} °/day", s.mean_raan_rate_deg_day),
+        ),
+        (
+            "nodes (asc / desc)",
+            format!("{} / {}", count("ascending_node"), count("descending_node")),
+        ),
+        ("eclipses", count("eclipse_entry").to_string()),
+        ("altitude trigger", first_drop),
+        ("evaluations", s.evaluations.to_string()),
+        ("wall time", format!("{:.3} s", s.wall_time_s)),
+        ("MCAP file", s.mcap_path.clone()),
+    ];
+    for (k, v) in rows {
+        println!("{k:<20}  {v}");
+    }
+    Ok(())
 }
 
 fn load(path: Option<&PathBuf>) -> Result<Scenario, String> {
@@ -162,6 +207,7 @@ fn main() -> ExitCode {
             seed,
             quiet,
         } => run(scenario, out, seed, quiet),
+        Command::Propagate { file, out } => propagate(&file, out.as_deref()),
         Command::Check { scenario } => {
             load(Some(&scenario)).map(|s| println!("{}: ok ({})", scenario.display(), s.name))
         }

@@ -246,6 +246,7 @@ fn sso_node_drift_and_mean_semi_major_axis() {
     )
     .unwrap();
     let (mu, re, j2) = (model.mu_m3_s2(), model.re_m(), model.j2());
+    let to_eq = sim::env::orbit::equator_of_date(&model);
     let mean: Vec<MeanElements> = out
         .states
         .iter()
@@ -254,8 +255,8 @@ fn sso_node_drift_and_mean_semi_major_axis() {
                 mu,
                 re,
                 j2,
-                &Vector3::new(y[0], y[1], y[2]),
-                &Vector3::new(y[3], y[4], y[5]),
+                &(to_eq * Vector3::new(y[0], y[1], y[2])),
+                &(to_eq * Vector3::new(y[3], y[4], y[5])),
             )
             .unwrap()
         })
@@ -423,6 +424,7 @@ fn eo_decay_rate_under_drag() {
         )
         .unwrap();
         let (mu, re, j2) = (model.mu_m3_s2(), model.re_m(), model.j2());
+        let to_eq = sim::env::orbit::equator_of_date(&model);
         // Ranking: mean |a| of each perturbation and its secular da/dt = (2a²/μ) v·a_p
         // (Gauss), averaged over the run (not printed for the harmonics: their osculating
         // da/dt oscillates at 2u with ≈ 20 m/s amplitude and does not average out over a
@@ -451,7 +453,7 @@ fn eo_decay_rate_under_drag() {
         let h: Vec<f64> = out
             .states
             .iter()
-            .map(|y| sim::env::orbit::mean_altitude_m(mu, re, j2, y))
+            .map(|y| sim::env::orbit::mean_altitude_m(mu, re, j2, &to_eq, y))
             .collect();
         let n = h.len() as f64;
         let (st, sh) = (out.t_s.iter().sum::<f64>() / n, h.iter().sum::<f64>() / n);

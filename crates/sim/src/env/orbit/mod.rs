@@ -9,13 +9,15 @@
 //!   `constants` mappings;
 //! - [`force_model`]: gravity in ITRF (cached precession–nutation, exact Earth rotation
 //!   angle), Sun, Moon, drag, SRP;
-//! - [`propagate`](mod@propagate): fixed output steps from 0 to the duration inclusive, plus events.
+//! - [`propagate`](mod@propagate): fixed output steps from 0 to the duration inclusive, plus events;
+//! - [`scenario`]: the orbit scenario of `gnc propagate FILE` (TOML → MCAP).
 pub mod dop853;
 pub mod elements;
 pub mod events;
 pub mod force_model;
 pub mod options;
 pub mod propagate;
+pub mod scenario;
 
 pub use dop853::{DenseStep, Dop853, Dop853Options, Dop853Stats, IntegrationError};
 pub use elements::{KeplerianElements, MeanElements, j2_raan_rate_rad_s};
@@ -25,6 +27,7 @@ pub use options::{
     AtmosphereModel, ConstantsOverride, DragOptions, ForceOptions, GravityField, SrpOptions,
 };
 pub use propagate::{
-    Propagation, PropagationError, eclipse_events, mean_altitude_drop_event, mean_altitude_m,
-    output_times, propagate, propagate_options, propagate_with,
+    Propagation, PropagationError, eclipse_events, equator_of_date, mean_altitude_drop_event,
+    mean_altitude_m, output_times, propagate, propagate_options, propagate_with,
 };
+pub use scenario::{OrbitRunSummary, run_orbit_scenario};

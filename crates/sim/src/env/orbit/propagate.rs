@@ -11,9 +11,10 @@ use super::force_model::ForceModel;
 use super::options::ForceOptions;
 use crate::env::ephemeris::sun_position_gcrf_m;
 use crate::env::error::{EnvError, require_finite, require_in_range};
+use crate::env::frames::precession_nutation_matrix;
 use crate::env::surface::shadow_function;
 use hifitime::{Duration, Epoch};
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 
 /// Why a propagation stopped: a model refusal (e.g. below the surface, naming the argument)
 /// or an integrator failure.
@@ -192,22 +193,40 @@ pub fn eclipse_events(epoch: Epoch) -> EventFunction {
     })
 }
 
-/// Mean altitude `ā − R` (m) of a state: Kozai's J2 mean semi-major axis
-/// ([`MeanElements`]) minus the reference radius; NaN for a non-elliptic state.
-pub fn mean_altitude_m(mu_m3_s2: f64, re_m: f64, j2: f64, y: &[f64; 6]) -> f64 {
-    let r = Vector3::new(y[0], y[1], y[2]);
-    let v = Vector3::new(y[3], y[4], y[5]);
+/// GCRF → true equator and equinox of date at the model's epoch: the axes in which the
+/// J2 mean elements are computed (the Earth's pole is 0.08° off GCRF z in 2015; using GCRF
+/// z instead doubles the residual 2u ripple of the mean semi-major axis of the SSO, from
+/// 27 m to 57 m peak to peak). Held fixed over a run (the pole moves 20″/yr).
+pub fn equator_of_date(model: &ForceModel) -> Matrix3<f64> {
+    precession_nutation_matrix(model.epoch())
+}
+
+/// Mean altitude `ā − R` (m) of a GCRF state: Kozai's J2 mean semi-major axis
+/// ([`MeanElements`]) in the axes `to_equator` (see [`equator_of_date`]) minus the
+/// reference radius; NaN for a non-elliptic state.
+pub fn mean_altitude_m(
+    mu_m3_s2: f64,
+    re_m: f64,
+    j2: f64,
+    to_equator: &Matrix3<f64>,
+    y: &[f64; 6],
+) -> f64 {
+    let r = to_equator * Vector3::new(y[0], y[1], y[2]);
+    let v = to_equator * Vector3::new(y[3], y[4], y[5]);
     MeanElements::from_state(mu_m3_s2, re_m, j2, &r, &v)
         .map(|m| m.a_m - re_m)
         .unwrap_or(f64::NAN)
 }
 
 /// SPEC §8 keeping trigger: the mean altitude has fallen by `drop_m` below its value at
-/// `y0` (`altitude_below`; `altitude_above` when it comes back up).
+/// `y0` (`altitude_below`; `altitude_above` when it comes back up). The first-order mean
+/// altitude keeps a ≈ ±13 m ripple at twice the orbital frequency (O(J2²)), so the trigger
+/// can fire up to ≈ 13 m (≈ 4 h at 70 m/day) early.
 pub fn mean_altitude_drop_event(model: &ForceModel, y0: &[f64; 6], drop_m: f64) -> EventFunction {
     let (mu, re, j2) = (model.mu_m3_s2(), model.re_m(), model.j2());
-    let h0 = mean_altitude_m(mu, re, j2, y0);
-    EventFunction::altitude(move |_, y| mean_altitude_m(mu, re, j2, y), h0 - drop_m)
+    let m = equator_of_date(model);
+    let h0 = mean_altitude_m(mu, re, j2, &m, y0);
+    EventFunction::altitude(move |_, y| mean_altitude_m(mu, re, j2, &m, y), h0 - drop_m)
 }
 
 #[cfg(test)]
