@@ -478,3 +478,58 @@ fn eo_decay_rate_under_drag() {
     );
     assert!(d_face < 0.0 && d_avg < 0.0 && d_face < d_avg);
 }
+
+/// `gnc propagate FILE`: one nodal period of the SSO → MCAP with the four topics, one row
+/// per output step, the events, and located errors for unknown keys.
+#[test]
+fn orbit_scenario_writes_the_mcap_topics() {
+    let dir = std::env::temp_dir().join(format!("gnc_orbit_scenario_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let toml = dir.join("s.toml");
+    std::fs::write(
+        &toml,
+        r#"name = "sso_one_orbit"
+[orbit]
+epoch_utc = "2015-01-22T08:00:00Z"
+altitude_m = 600000.0
+inclination_deg = 97.8
+raan_deg = 331.36
+duration_s = 6000.0
+output_step_s = 60.0
+[forces]
+degree = 4
+drag = { cd_a_over_m = 0.11 }
+[events]
+nodes = true
+eclipses = true
+"#,
+    )
+    .unwrap();
+    let out = dir.join("out");
+    let s = sim::env::orbit::run_orbit_scenario(&toml, Some(&out)).unwrap();
+    assert_eq!(s.rows, 101);
+    let bytes = std::fs::read(out.join("run.mcap")).unwrap();
+    let mut per_topic = std::collections::BTreeMap::<String, usize>::new();
+    for m in mcap::MessageStream::new(&bytes).unwrap() {
+        let m = m.unwrap();
+        *per_topic.entry(m.channel.topic.clone()).or_default() += 1;
+    }
+    assert_eq!(per_topic["/orbit/state"], 101);
+    assert_eq!(per_topic["/orbit/elements"], 101);
+    assert_eq!(per_topic["/orbit/accelerations"], 101);
+    // One descending and one ascending node (the run starts on the ascending node), one
+    // eclipse (entry + exit).
+    assert!(per_topic["/orbit/events"] >= 3, "{per_topic:?}");
+    assert!(out.join("summary.json").exists());
+    std::fs::write(
+        &toml,
+        "[orbit]\nepoch_utc = \"2015-01-22\"\naltitude = 6e5\n",
+    )
+    .unwrap();
+    let e = sim::env::orbit::run_orbit_scenario(&toml, Some(&out)).unwrap_err();
+    assert!(
+        e.contains("altitude") && e.contains("altitude_m, inclination_deg"),
+        "{e}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
