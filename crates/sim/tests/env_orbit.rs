@@ -218,7 +218,7 @@ fn sso_j2_only_matches_satkit_to_1_m() {
 /// 8×8 EGM96 + Sun + Moon (no surface forces): isolates our analytic ephemerides.
 #[test]
 fn sso_gravity_and_third_bodies_match_satkit() {
-    assert!(max_diff_to_satkit("gravity8_sun_moon") < 50.0);
+    assert!(max_diff_to_satkit("gravity8_sun_moon") < 1.0);
 }
 
 /// Issue 5: full model (8×8, Sun, Moon, drag 0.11 m²/kg, SRP 0.06 m²/kg) ≤ 200 m.

@@ -18,14 +18,17 @@
 //! default zero EOP (test `frame_cache_costs_less_than_1e_10_m_s2`, against the full
 //! matrix at every call) — a position error of ≲ ½ · 3·10⁻¹¹ · 600² ≈ 5 µm per interval.
 //!
+//! **Sun and Moon** come from [`EphemerisCache`]: cubic interpolation between hourly nodes
+//! of the analytic series (< 1 m from the series).
+//!
 //! References: Montenbruck & Gill, *Satellite Orbits*, Springer 2000, §3.2 (gravity in the
 //! Earth-fixed frame), §3.3 (third bodies), §3.4 (SRP, eq. 3.99), §3.5 (drag, eq. 3.97 with
 //! the co-rotating atmosphere `v_rel = v − ω⊕ × r`).
+use super::ephemeris_cache::EphemerisCache;
 use super::options::{AtmosphereModel, ForceOptions, GravityField};
 use crate::env::atmosphere::{ExponentialAtmosphere, SpaceWeather, nrlmsise00_density_kg_m3};
 use crate::env::ephemeris::{
-    MU_MOON_M3_S2, MU_SUN_M3_S2, check_epoch, moon_position_gcrf_m, sun_position_gcrf_m,
-    third_body_acceleration_m_s2,
+    MU_MOON_M3_S2, MU_SUN_M3_S2, check_epoch, third_body_acceleration_m_s2,
 };
 use crate::env::error::EnvError;
 use crate::env::frames::{EarthOrientation, WGS84_B_M, gcrf_to_itrf, geodetic_from_itrf};
@@ -88,6 +91,8 @@ pub struct ForceModel {
     eop: EarthOrientation,
     /// Cached `(t_c, M(t_c))`.
     frame: Option<(f64, Matrix3<f64>)>,
+    /// Interpolated Sun and Moon.
+    ephemeris: EphemerisCache,
     refresh_s: f64,
 }
 
@@ -151,6 +156,7 @@ impl ForceModel {
             space_weather: opts.space_weather,
             eop,
             frame: None,
+            ephemeris: EphemerisCache::new(epoch),
             refresh_s: FRAME_REFRESH_S,
         })
     }
@@ -241,23 +247,20 @@ impl ForceModel {
         if self.harmonics {
             a.harmonics = m.transpose() * self.gravity.perturbation_acceleration_itrf_m_s2(&r_itrf);
         }
-        let need_sun = self.sun || self.srp.is_some();
-        let epoch = if need_sun || self.moon || self.drag.is_some() {
-            Some(self.epoch_at(t_s))
+        let r_sun = if self.sun || self.srp.is_some() {
+            self.ephemeris.sun_gcrf_m(t_s)
         } else {
-            None
-        };
-        let r_sun = match (need_sun, epoch) {
-            (true, Some(e)) => sun_position_gcrf_m(e),
-            _ => Vector3::zeros(),
+            Vector3::zeros()
         };
         if self.sun {
             a.sun = third_body_acceleration_m_s2(r_m, &r_sun, MU_SUN_M3_S2);
         }
-        if let (true, Some(e)) = (self.moon, epoch) {
-            a.moon = third_body_acceleration_m_s2(r_m, &moon_position_gcrf_m(e), MU_MOON_M3_S2);
+        if self.moon {
+            let r_moon = self.ephemeris.moon_gcrf_m(t_s);
+            a.moon = third_body_acceleration_m_s2(r_m, &r_moon, MU_MOON_M3_S2);
         }
-        if let (Some((cd_a_m, atm)), Some(e)) = (self.drag, epoch) {
+        if let Some((cd_a_m, atm)) = self.drag {
+            let e = self.epoch_at(t_s);
             let geo = geodetic_from_itrf(&r_itrf);
             let rho = match atm {
                 AtmosphereModel::Nrlmsise00 => nrlmsise00_density_kg_m3(
@@ -351,7 +354,7 @@ mod tests {
             "sun": true}),
         );
         let e = m.epoch();
-        let sun = sun_position_gcrf_m(e);
+        let sun = crate::env::ephemeris::sun_position_gcrf_m(e);
         // On the sunward side at 600 km.
         let r = sun.normalize() * 6_978_137.0;
         let v = Vector3::z() * 7_560.0;

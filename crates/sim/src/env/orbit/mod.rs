@@ -13,6 +13,7 @@
 //! - [`scenario`]: the orbit scenario of `gnc propagate FILE` (TOML → MCAP).
 pub mod dop853;
 pub mod elements;
+pub mod ephemeris_cache;
 pub mod events;
 pub mod force_model;
 pub mod options;
