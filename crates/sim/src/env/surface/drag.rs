@@ -23,8 +23,8 @@ use nalgebra::Vector3;
 /// 1.5 and 3.0 … commonly 2.2" for a flat plate).
 pub const DEFAULT_DRAG_COEFFICIENT: f64 = 2.2;
 
-/// Earth rotation rate (rad/s), the IERS value `ω_E = 7.292115·10⁻⁵` used by GRS80/WGS84.
-pub const OMEGA_EARTH_RAD_S: f64 = 7.292115e-5;
+/// Earth rotation rate (rad/s), `ω_E = 7.292115·10⁻⁵` (GRS80/WGS84; `sim::env::frames`).
+pub use crate::env::frames::OMEGA_EARTH_RAD_S;
 
 /// Velocity relative to a co-rotating atmosphere, `v − ω_E × r` with `ω_E = ω_E ẑ`
 /// (inertial axes; Montenbruck & Gill eq. 3.98). Taking the GCRF z axis for the Earth's
