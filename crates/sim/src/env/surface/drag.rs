@@ -3,8 +3,8 @@
 //!
 //! Each plate whose face meets the flow (`n·v̂ > 0`, `v` the velocity relative to the
 //! atmosphere; either face of a two-sided panel) takes the momentum of the molecules it
-//! sweeps, along the flow (Montenbruck & Gill, *Satellite Orbits*, §3.5, eq. 3.97 applied
-//! per plate; Vallado, *Fundamentals of Astrodynamics*, §8.6.2):
+//! sweeps, along the flow (Montenbruck & Gill, *Satellite Orbits*, §3.5.1, applied
+//! per plate; Vallado, *Fundamentals of Astrodynamics and Applications*, ch. 8):
 //!
 //! ```text
 //! F = −½ ρ C_d A (n·v̂) |v|² v̂,      M = (r_cp − r_com) × F.
@@ -19,15 +19,15 @@ use crate::env::EnvError;
 use crate::env::error::require_finite;
 use nalgebra::Vector3;
 
-/// Default free-molecular drag coefficient (issue 5; Montenbruck & Gill §3.5.1: "between
-/// 1.5 and 3.0 … commonly 2.2" for a flat plate).
+/// Default free-molecular drag coefficient (issue 5; the customary value for a satellite in
+/// free-molecular flow, Montenbruck & Gill §3.5.1).
 pub const DEFAULT_DRAG_COEFFICIENT: f64 = 2.2;
 
 /// Earth rotation rate (rad/s), `ω_E = 7.292115·10⁻⁵` (GRS80/WGS84; `sim::env::frames`).
 pub use crate::env::frames::OMEGA_EARTH_RAD_S;
 
 /// Velocity relative to a co-rotating atmosphere, `v − ω_E × r` with `ω_E = ω_E ẑ`
-/// (inertial axes; Montenbruck & Gill eq. 3.98). Taking the GCRF z axis for the Earth's
+/// (inertial axes; Montenbruck & Gill §3.5.1). Taking the GCRF z axis for the Earth's
 /// rotation pole neglects precession–nutation (≈ 1.5·10⁻³ rad by 2015, i.e. < 1 m/s of
 /// the ≈ 7.2 km/s relative speed) and winds.
 pub fn atmosphere_relative_velocity(
@@ -39,7 +39,7 @@ pub fn atmosphere_relative_velocity(
 }
 
 /// Cannonball drag acceleration (m/s²) `−½ ρ (C_d A/m) |v_rel| v_rel` (Montenbruck & Gill
-/// eq. 3.97) for the propagator; `v_rel_m_s` from [`atmosphere_relative_velocity`]. No
+/// §3.5.1) for the propagator; `v_rel_m_s` from [`atmosphere_relative_velocity`]. No
 /// checks (hot path): the caller validates `C_d A/m ≥ 0` once.
 pub fn cannonball_drag_acceleration_m_s2(
     rho_kg_m3: f64,

@@ -1,6 +1,6 @@
 //! Conical Earth shadow: umbra and penumbra from the overlap of the apparent discs of the
 //! Sun and the Earth seen from the satellite (Montenbruck & Gill, *Satellite Orbits*, 2000,
-//! §3.4.2, eqs. 3.85–3.89; SPEC §7 "solar radiation pressure with Earth shadow").
+//! §3.4.2; SPEC §7 "solar radiation pressure with Earth shadow").
 //!
 //! Seen from the satellite at `r` (geocentric) with the Sun at `r_sun`:
 //!

@@ -3,13 +3,13 @@
 //!
 //! The pressure at distance `d` from the Sun is `P = ν P₀ (1 AU/d)²`, with
 //! `P₀ = Φ/c = 1367 W m⁻² / 299 792 458 m s⁻¹ = 4.5598·10⁻⁶ N/m²` (Montenbruck & Gill,
-//! *Satellite Orbits*, §3.4, eq. 3.69 rounds it to 4.56·10⁻⁶; satkit's
+//! *Satellite Orbits*, §3.4.1, rounds it to 4.56·10⁻⁶; satkit's
 //! `consts.solar_pressure_1au` is the same 1367/c) and ν the [shadow
 //! fraction](super::shadow_fraction). A plate of area `A`, unit normal `n`, lit at
 //! incidence `cos θ = n·e > 0` (`e` the unit vector to the Sun) with specular and diffuse
 //! fractions `ρ_s, ρ_d` (absorbed `1 − ρ_s − ρ_d`; diffuse reflection Lambertian) takes
 //! (Montenbruck & Gill eq. 3.75 extended with the diffuse term, Wertz, *Spacecraft Attitude
-//! Determination and Control*, eq. 17-12)
+//! Determination and Control*, §17.2)
 //!
 //! ```text
 //! F = −P A cos θ [ (1 − ρ_s) e + 2 (ρ_s cos θ + ρ_d/3) n ],      M = (r_cp − r_com) × F,
@@ -38,7 +38,7 @@ pub fn solar_pressure_n_m2(sun_from_sat_m: &Vector3<f64>, shadow_fraction: f64) 
 }
 
 /// Cannonball SRP acceleration (m/s²) `ν P₀ (AU/d)² (C_r A/m) (r_sat − r_sun)/d`, pushing
-/// away from the Sun (Montenbruck & Gill eq. 3.99); positions geocentric, same axes. No
+/// away from the Sun (Montenbruck & Gill §3.4.1); positions geocentric, same axes. No
 /// checks (hot path): the caller validates `C_r A/m ≥ 0` once.
 pub fn cannonball_srp_acceleration_m_s2(
     r_sat_m: &Vector3<f64>,
