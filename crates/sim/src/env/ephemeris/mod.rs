@@ -17,16 +17,18 @@
 //! tested) over [`VALID_FROM_YEAR`]–[`VALID_TO_YEAR`]; [`check_epoch`] refuses other dates
 //! for callers that must not extrapolate (the Python face does).
 //!
-//! Time argument: both theories are functions of TDB (VSOP87: TDB; ELP: TDB ≈ TT); we use
-//! hifitime's TDB. TT − TDB is at most 1.7 ms: using TT instead would move the Sun by
-//! < 1e-4″ (≈ 50 m along the Earth's orbit) and the Moon by < 1e-3″ (≈ 2 m), far below
-//! the series' truncation errors.
+//! Time argument: both theories are functions of TDB (VSOP87: TDB; ELP/Meeus: TDB ≈ TT).
+//! We evaluate them at TT (`frames::julian_centuries_tt`): |TDB − TT| < 1.7 ms, which
+//! moves the Sun by < 1e-4″ (≈ 50 m along the Earth's orbit) and the Moon by < 1e-3″
+//! (≈ 2 m), far below the truncation errors, and saves hifitime's iterative TDB conversion
+//! (≈ 0.35 µs, i.e. 15–30 % of a call).
 //!
 //! The embedded tables are parsed once, at first use; the contract's functions return a
 //! plain vector, so a corrupt table (a build defect) would panic there — the unit tests
 //! `table_parses`/`tables_parse` guard against it.
 mod constants;
 mod moon;
+mod phasor;
 mod sun;
 mod third_body;
 mod validity;

@@ -5,13 +5,15 @@
 //! additive terms in A1, A2, A3 (Venus, Jupiter, flattening of the Earth).
 //!
 //! The tables are embedded from `crates/sim/data/meeus_moon_47.csv`. Each periodic term
-//! `sin/cos(d D + m M + m′ M′ + f F)` is formed from the multiples of the four fundamental
-//! arguments by complex products (six `sin_cos` calls in all, not 180 trigonometric calls).
+//! `E^|m| sin/cos(d D + m M + m′ M′ + f F)` is one complex product of an entry of a
+//! (D, M) table and one of an (M′, F) table, both built from the multiples of the four
+//! fundamental arguments (six `sin_cos` and two `sin` calls in all, not 180).
 //!
 //! Meeus's λ, β are referred to the mean ecliptic and equinox of date; the mean longitude
 //! L′ includes the constant light-time term −0.70″ (Meeus p. 338), which we remove to get
 //! the geometric position; then GCRF = `ecliptic_of_date_to_gcrf(epoch)` · r_ecl.
-use crate::env::frames::{ecliptic_of_date_to_gcrf, julian_centuries_tdb};
+use super::phasor::Cs;
+use crate::env::frames::{ecliptic_of_date_to_gcrf, julian_centuries_tt};
 use hifitime::Epoch;
 use nalgebra::Vector3;
 use std::sync::OnceLock;
@@ -22,58 +24,34 @@ const TABLE: &str = include_str!("../../../data/meeus_moon_47.csv");
 /// Meeus's constant light-time term of L′ (p. 338), degrees (0.70″).
 const LIGHT_TIME_DEG: f64 = 0.70 / 3600.0;
 
-/// `cos + i sin` of an angle; products add the angles.
-#[derive(Debug, Clone, Copy)]
-struct Cs {
-    c: f64,
-    s: f64,
-}
+/// Ranges of the multipliers in tables 47.A/47.B: D 0..=4, M −2..=2, M′ −4..=4, F −3..=3.
+const D_MAX: i8 = 4;
+const M_MAX: i8 = 2;
+const MP_MAX: i8 = 4;
+const F_MAX: i8 = 3;
+/// Entries of the (D, M) and (M′, F) product tables.
+const N_DM: usize = ((D_MAX + 1) * (2 * M_MAX + 1)) as usize;
+const N_MPF: usize = ((2 * MP_MAX + 1) * (2 * F_MAX + 1)) as usize;
 
-impl Cs {
-    const ONE: Cs = Cs { c: 1.0, s: 0.0 };
-
-    fn of(x_rad: f64) -> Cs {
-        let (s, c) = x_rad.sin_cos();
-        Cs { c, s }
-    }
-
-    fn mul(self, o: Cs) -> Cs {
-        Cs {
-            c: self.c * o.c - self.s * o.s,
-            s: self.s * o.c + self.c * o.s,
-        }
-    }
-
-    fn conj(self) -> Cs {
-        Cs {
-            c: self.c,
-            s: -self.s,
-        }
-    }
-}
-
-/// Highest multiple of a fundamental argument in the tables (D: 4, M: 2, M′: 4, F: 3).
-const MAX_MULT: usize = 4;
-
-/// `e^{i k x}` for k = 0..=MAX_MULT.
-fn multiples(x_rad: f64) -> [Cs; MAX_MULT + 1] {
-    let mut m = [Cs::ONE; MAX_MULT + 1];
-    m[1] = Cs::of(x_rad);
-    for k in 2..=MAX_MULT {
-        m[k] = m[k - 1].mul(m[1]);
+/// `e^{i k x}` for k = −n..=n, index k + n.
+fn multiples<const L: usize>(x_rad: f64) -> [Cs; L] {
+    let n = L / 2;
+    let mut m = [Cs::ONE; L];
+    let one = Cs::of(x_rad);
+    for k in 1..=n {
+        m[n + k] = m[n + k - 1].mul(one);
+        m[n - k] = m[n + k].conj();
     }
     m
 }
 
-fn pick(m: &[Cs; MAX_MULT + 1], k: i8) -> Cs {
-    let i = usize::from(k.unsigned_abs());
-    if k >= 0 { m[i] } else { m[i].conj() }
-}
-
-/// One periodic term: multipliers of D, M, M′, F and its sine/cosine coefficients.
+/// One periodic term: its indices in the (D, M) and (M′, F) product tables and its
+/// sine/cosine coefficients; `sin/cos(dD + mM + m′M′ + fF) E^|m|` = Im/Re of
+/// `dm[i_dm] · mpf[i_mpf]`.
 #[derive(Debug, Clone, Copy)]
 struct Term {
-    mult: [i8; 4],
+    i_dm: usize,
+    i_mpf: usize,
     coef_sin: f64,
     coef_cos: f64,
 }
@@ -95,16 +73,18 @@ fn parse_tables(text: &str) -> Result<Tables, String> {
         if f.len() != 7 {
             return Err(bad());
         }
-        let mut mult = [0i8; 4];
-        for (k, m) in mult.iter_mut().enumerate() {
-            *m = f[k + 1].parse().map_err(|_| bad())?;
-            if usize::from(m.unsigned_abs()) > MAX_MULT {
-                return Err(bad());
-            }
-        }
+        let int = |s: &str, lo: i8, hi: i8| match s.parse::<i8>() {
+            Ok(k) if (lo..=hi).contains(&k) => Ok(k),
+            _ => Err(bad()),
+        };
+        let d = int(f[1], 0, D_MAX)?;
+        let m = int(f[2], -M_MAX, M_MAX)?;
+        let mp = int(f[3], -MP_MAX, MP_MAX)?;
+        let ff = int(f[4], -F_MAX, F_MAX)?;
         let num = |s: &str| s.parse::<f64>().map_err(|_| bad());
         let term = Term {
-            mult,
+            i_dm: dm_index(d, m),
+            i_mpf: mpf_index(mp, ff),
             coef_sin: num(f[5])?,
             coef_cos: num(f[6])?,
         };
@@ -115,6 +95,46 @@ fn parse_tables(text: &str) -> Result<Tables, String> {
         }
     }
     Ok(Tables { lr, b })
+}
+
+fn dm_index(d: i8, m: i8) -> usize {
+    (d as usize) * (2 * M_MAX as usize + 1) + (m + M_MAX) as usize
+}
+
+fn mpf_index(mp: i8, f: i8) -> usize {
+    ((mp + MP_MAX) as usize) * (2 * F_MAX as usize + 1) + (f + F_MAX) as usize
+}
+
+/// `e^{i(dD + mM)} E^|m|` for every (d, m) of the tables, indexed by [`dm_index`].
+fn dm_table(d_rad: f64, m_rad: f64, e: f64) -> [Cs; N_DM] {
+    let dd: [Cs; (2 * D_MAX + 1) as usize] = multiples(d_rad);
+    let mm: [Cs; (2 * M_MAX + 1) as usize] = multiples(m_rad);
+    let e_pow = [e * e, e, 1.0, e, e * e];
+    let mut out = [Cs::ONE; N_DM];
+    for d in 0..=D_MAX {
+        for m in -M_MAX..=M_MAX {
+            let z = dd[(d + D_MAX) as usize].mul(mm[(m + M_MAX) as usize]);
+            let k = e_pow[(m + M_MAX) as usize];
+            out[dm_index(d, m)] = Cs {
+                c: z.c * k,
+                s: z.s * k,
+            };
+        }
+    }
+    out
+}
+
+/// `e^{i(m′M′ + fF)}` for every (m′, f) of the tables, indexed by [`mpf_index`].
+fn mpf_table(mp_rad: f64, f_rad: f64) -> [Cs; N_MPF] {
+    let mm: [Cs; (2 * MP_MAX + 1) as usize] = multiples(mp_rad);
+    let ff: [Cs; (2 * F_MAX + 1) as usize] = multiples(f_rad);
+    let mut out = [Cs::ONE; N_MPF];
+    for mp in -MP_MAX..=MP_MAX {
+        for f in -F_MAX..=F_MAX {
+            out[mpf_index(mp, f)] = mm[(mp + MP_MAX) as usize].mul(ff[(f + F_MAX) as usize]);
+        }
+    }
+    out
 }
 
 fn tables() -> &'static Tables {
@@ -201,38 +221,24 @@ pub(crate) fn meeus47(t: f64) -> Meeus47 {
     let a2 = (53.09 + 479_264.290 * t).to_radians();
     let a3 = (313.45 + 481_266.484 * t).to_radians();
     let e = 1.0 - t * (0.002_516 + t * 0.000_007_4);
-    let e_pow = [1.0, e, e * e];
-
-    let args = [
-        multiples(d.to_radians()),
-        multiples(m.to_radians()),
-        multiples(mp.to_radians()),
-        multiples(f.to_radians()),
-    ];
-    let phase = |mult: &[i8; 4]| {
-        pick(&args[0], mult[0])
-            .mul(pick(&args[1], mult[1]))
-            .mul(pick(&args[2], mult[2]))
-            .mul(pick(&args[3], mult[3]))
-    };
+    let dm = dm_table(d.to_radians(), m.to_radians(), e);
+    let mpf = mpf_table(mp.to_radians(), f.to_radians());
     let tab = tables();
     let (mut sl, mut sr, mut sb) = (0.0, 0.0, 0.0);
     for term in &tab.lr {
-        let z = phase(&term.mult);
-        let k = e_pow[usize::from(term.mult[1].unsigned_abs())];
-        sl += k * term.coef_sin * z.s;
-        sr += k * term.coef_cos * z.c;
+        let z = dm[term.i_dm].mul(mpf[term.i_mpf]);
+        sl += term.coef_sin * z.s;
+        sr += term.coef_cos * z.c;
     }
     for term in &tab.b {
-        let z = phase(&term.mult);
-        sb += e_pow[usize::from(term.mult[1].unsigned_abs())] * term.coef_sin * z.s;
+        sb += term.coef_sin * dm[term.i_dm].mul(mpf[term.i_mpf]).s;
     }
     // Additive terms (Meeus p. 338): A1 Venus, A2 Jupiter, L′ − F and the others the
     // flattening of the Earth.
     let lp_cs = Cs::of(lp.to_radians());
     let a1_cs = Cs::of(a1);
-    let f_cs = args[3][1];
-    let mp_cs = args[2][1];
+    let f_cs = mpf[mpf_index(0, 1)];
+    let mp_cs = mpf[mpf_index(1, 0)];
     sl += 3958.0 * a1_cs.s + 1962.0 * lp_cs.mul(f_cs.conj()).s + 318.0 * a2.sin();
     sb += -2235.0 * lp_cs.s
         + 382.0 * a3.sin()
@@ -253,12 +259,13 @@ pub(crate) fn meeus47(t: f64) -> Meeus47 {
 
 /// Geometric geocentric position of the Moon in GCRF, m (no light time, no aberration).
 ///
-/// SPEC §7; Meeus ch. 47 (see the module doc), time argument TDB. Measured against JPL
+/// SPEC §7; Meeus ch. 47 (see the module doc), evaluated at TT (for TDB: < 1e-3″).
+/// Measured against JPL
 /// DE421 (`crates/sim/tests/env_ephemeris.rs`, 640 dates 1950–2050): direction 12.3″ max,
 /// 3.0″ RMS; distance 12.2 km max, 3.0 km RMS. Validated span [`super::VALID_FROM_YEAR`]–
 /// [`super::VALID_TO_YEAR`]; no check is made here (use [`super::check_epoch`]).
 pub fn moon_position_gcrf_m(epoch: Epoch) -> Vector3<f64> {
-    let m = meeus47(julian_centuries_tdb(epoch));
+    let m = meeus47(julian_centuries_tt(epoch));
     let lon = (m.lon_deg + LIGHT_TIME_DEG).to_radians();
     let lat = m.lat_deg.to_radians();
     let (sl, cl) = lon.sin_cos();
@@ -275,7 +282,11 @@ mod tests {
     fn tables_parse() {
         let t = parse_tables(TABLE).unwrap();
         assert_eq!((t.lr.len(), t.b.len()), (60, 60));
-        assert!(parse_tables("lr,5,0,0,0,1,2").is_err() && parse_tables("q,0,0,0,0,1,2").is_err());
+        assert!(
+            parse_tables("lr,5,0,0,0,1,2").is_err()
+                && parse_tables("b,0,3,0,0,1,0").is_err()
+                && parse_tables("q,0,0,0,0,1,2").is_err()
+        );
     }
 
     /// Meeus example 47.a: 1992 April 12, 0h TD (JDE 2448724.5). The book gives
@@ -298,15 +309,24 @@ mod tests {
         assert!((m.dist_km - 368_409.7).abs() < 0.1, "Δ {}", m.dist_km);
     }
 
-    /// The complex-product phases agree with direct sines/cosines of the argument.
+    /// The product tables agree with direct sines/cosines of the argument (E = 1).
     #[test]
-    fn complex_multiples_equal_direct_trigonometry() {
+    fn product_tables_equal_direct_trigonometry() {
         let x = [1.234_f64, -2.5, 0.3, 5.9];
-        let a = x.map(multiples);
-        for mult in [[2i8, -1, -1, 0], [4, 0, -3, 0], [0, 2, 1, 0], [2, 0, 0, -3]] {
-            let z = (0..4).fold(Cs::ONE, |z, k| z.mul(pick(&a[k], mult[k])));
-            let arg: f64 = (0..4).map(|k| f64::from(mult[k]) * x[k]).sum();
+        let (dm, mpf) = (dm_table(x[0], x[1], 1.0), mpf_table(x[2], x[3]));
+        for k in [
+            [2i8, -1, -1, 0],
+            [4, 0, -3, 0],
+            [0, 2, 1, 0],
+            [2, 0, 0, -3],
+            [1, -2, 4, 3],
+        ] {
+            let z = dm[dm_index(k[0], k[1])].mul(mpf[mpf_index(k[2], k[3])]);
+            let arg: f64 = (0..4).map(|i| f64::from(k[i]) * x[i]).sum();
             assert!((z.s - arg.sin()).abs() < 1e-14 && (z.c - arg.cos()).abs() < 1e-14);
         }
+        // E enters as E^|m|.
+        let dm_e = dm_table(x[0], x[1], 0.5);
+        assert!((dm_e[dm_index(3, -2)].c - 0.25 * dm[dm_index(3, -2)].c).abs() < 1e-15);
     }
 }
