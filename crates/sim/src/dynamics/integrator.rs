@@ -1,15 +1,55 @@
 //! Classical fourth-order Runge–Kutta step. The runner calls it with steps that divide
 //! the minor frame, so every control instant (and, later, every PWM edge) is a step
 //! boundary: held commands are constant inside a step and never averaged.
+use super::gimbal_trig::{GimbalTrig, IncrementCache, rotate};
 use super::rigid_body::{Loads, RigidBody, RigidState};
 use gnc_core::attitude::quat_normalize;
 
 /// One RK4 step of length `h_s`; the quaternion is re-normalised at the end.
 pub fn rk4_step(body: &RigidBody, x: &RigidState, loads: &Loads, h_s: f64) -> RigidState {
-    let k1 = body.derivative(x, loads);
-    let k2 = body.derivative(&x.add_scaled(&k1, 0.5 * h_s), loads);
-    let k3 = body.derivative(&x.add_scaled(&k2, 0.5 * h_s), loads);
-    let k4 = body.derivative(&x.add_scaled(&k3, h_s), loads);
+    let mut cache = IncrementCache::default();
+    rk4_step_trig(
+        body,
+        x,
+        body.gimbal_trig(x).as_ref(),
+        loads,
+        h_s,
+        &mut cache,
+    )
+}
+
+/// [`rk4_step`] with `(sin β_p, cos β_p)` of `x.beta_rad` given (`trig0`, e.g. shared with
+/// the momentum the sensor reported for the same state).
+///
+/// With a CMG cluster whose rates are the held command (no servo lag), the stages' gimbal
+/// angles are `β_0`, `β_0 + β̇ h/2` (twice) and `β_0 + β̇ h` exactly, and their sines and
+/// cosines come from `trig0` by angle addition ([`super::gimbal_trig`]): one set of
+/// `sin_cos` per step instead of four. Otherwise each stage evaluates its own. `cache`
+/// keeps the increments' sin/cos from one step to the next while the held rates are the same.
+pub fn rk4_step_trig(
+    body: &RigidBody,
+    x: &RigidState,
+    trig0: Option<&GimbalTrig>,
+    loads: &Loads,
+    h_s: f64,
+    cache: &mut IncrementCache,
+) -> RigidState {
+    let held = match (&body.cmg, trig0) {
+        (Some(cmg), Some(t0)) if cmg.rates_are_held() => {
+            let rates = cmg.limited_command(&loads.gimbal_rate_cmd_rad_s);
+            let (half, full) = cache.get(&rates, h_s);
+            Some((rotate(t0, half), rotate(t0, full)))
+        }
+        _ => None,
+    };
+    let (t1, t_half, t_full) = match &held {
+        Some((b, c)) => (trig0, Some(b), Some(c)),
+        None => (trig0.filter(|_| body.cmg.is_some()), None, None),
+    };
+    let k1 = body.derivative_trig(x, loads, t1);
+    let k2 = body.derivative_trig(&x.add_scaled(&k1, 0.5 * h_s), loads, t_half);
+    let k3 = body.derivative_trig(&x.add_scaled(&k2, 0.5 * h_s), loads, t_half);
+    let k4 = body.derivative_trig(&x.add_scaled(&k3, h_s), loads, t_full);
     let mut out = x
         .add_scaled(&k1, h_s / 6.0)
         .add_scaled(&k2, h_s / 3.0)
@@ -48,6 +88,80 @@ mod tests {
             beta_rate_rad_s: [0.0; 4],
             mass_kg: 1000.0,
         }
+    }
+
+    /// RK4 with every stage's gimbal trig evaluated by `sin_cos` (the textbook scheme).
+    fn rk4_per_stage_trig(b: &RigidBody, x: &RigidState, l: &Loads, h: f64) -> RigidState {
+        let k1 = b.derivative(x, l);
+        let k2 = b.derivative(&x.add_scaled(&k1, 0.5 * h), l);
+        let k3 = b.derivative(&x.add_scaled(&k2, 0.5 * h), l);
+        let k4 = b.derivative(&x.add_scaled(&k3, h), l);
+        let mut out = x
+            .add_scaled(&k1, h / 6.0)
+            .add_scaled(&k2, h / 3.0)
+            .add_scaled(&k3, h / 3.0)
+            .add_scaled(&k4, h / 6.0);
+        out.q_body_eci = quat_normalize(&out.q_body_eci).unwrap();
+        out
+    }
+
+    #[test]
+    fn angle_addition_stages_match_per_stage_trig_to_rounding() {
+        // Same scheme, two ways of getting the stages' sin/cos: the states agree to a few
+        // ulps after one step and stay within rounding-level drift over 1000 steps.
+        use crate::hardware::cmg_cluster::{CmgFailureKind, CmgHardware};
+        for (failure, rates) in [
+            (None, [0.3, -0.2, 0.5, -0.4]),
+            (Some((2, CmgFailureKind::Stuck)), [0.9, -1.0, 0.5, 0.01]),
+            (Some((0, CmgFailureKind::RotorOff)), [3.0, -0.2, 0.5, -0.4]),
+        ] {
+            let mut b = body(true);
+            b.cmg = Some(CmgHardware {
+                cluster: gnc_core::cmg::Cluster2Spe::new(25.0, &Mat3::identity()).unwrap(),
+                rate_limit_rad_s: 4.0,
+                servo_lag_s: 0.0,
+                failure,
+            });
+            let loads = Loads {
+                gimbal_rate_cmd_rad_s: rates,
+                ..Default::default()
+            };
+            let (mut a, mut r) = (tumbling(), tumbling());
+            for i in 0..1000 {
+                a = rk4_step(&b, &a, &loads, 0.125);
+                r = rk4_per_stage_trig(&b, &r, &loads, 0.125);
+                let tol = if i == 0 { 1e-14 } else { 1e-11 };
+                let dw = (a.omega_body_rad_s - r.omega_body_rad_s).norm();
+                let dq = (a.q_body_eci.coords - r.q_body_eci.coords).norm();
+                assert!(
+                    dw < tol * r.omega_body_rad_s.norm(),
+                    "{failure:?} step {i}: dω {dw:e}"
+                );
+                assert!(dq < tol, "{failure:?} step {i}: dq {dq:e}");
+                assert_eq!(a.beta_rad, r.beta_rad, "β is integrated the same way");
+            }
+        }
+    }
+
+    #[test]
+    fn gravity_gradient_term_is_the_env_law() {
+        // The derivative's inlined torque (inertial |r|) agrees with
+        // `env::gravity_gradient_torque` (|C r|) to rounding.
+        let x = tumbling();
+        let d = body(true)
+            .derivative(&x, &Loads::default())
+            .omega_body_rad_s
+            - body(false)
+                .derivative(&x, &Loads::default())
+                .omega_body_rad_s;
+        let b = body(true);
+        let c = gnc_core::attitude::dcm_from_quat(&x.q_body_eci);
+        let m = crate::env::gravity_gradient_torque(b.mu_m3_s2, &(c * x.r_eci_m), &b.inertia_kg_m2);
+        let expected = b.inertia_inv * m;
+        assert!(
+            (d - expected).norm() < 1e-12 * expected.norm(),
+            "{d} vs {expected}"
+        );
     }
 
     #[test]

@@ -1,6 +1,7 @@
 //! Spacecraft dynamics (SPEC §6) and the fixed-step integrator.
+pub mod gimbal_trig;
 pub mod integrator;
 pub mod rigid_body;
 
-pub use integrator::rk4_step;
+pub use integrator::{rk4_step, rk4_step_trig};
 pub use rigid_body::{Loads, RigidBody, RigidState};

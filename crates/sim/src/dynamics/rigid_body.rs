@@ -11,6 +11,7 @@
 //! `H_c = h_g R h(β)` with `β` integrated from the gimbal rates; the CMG torque
 //! `M_c = −h_g R A_h(β) β̇` is evaluated inside every integrator stage, so the momentum
 //! exchange is exact. Total angular momentum `C^t(Λ) G` is conserved when `M = 0`.
+use super::gimbal_trig::{GimbalTrig, gimbal_trig};
 use crate::env::{Gravity, gravity_acceleration};
 use crate::hardware::cmg_cluster::CmgHardware;
 use gnc_core::attitude::{dcm_from_quat, quat_rate};
@@ -112,17 +113,50 @@ impl RigidBody {
         c.transpose() * (self.inertia_kg_m2 * x.omega_body_rad_s + self.momentum_body_nms(x))
     }
 
+    /// `(sin β_p, cos β_p)` of the state's gimbal angles, if a cluster is fitted.
+    pub fn gimbal_trig(&self, x: &RigidState) -> Option<GimbalTrig> {
+        self.cmg.map(|_| gimbal_trig(&x.beta_rad))
+    }
+
+    /// [`momentum_body_nms`](Self::momentum_body_nms) with the gimbal trig already known
+    /// (`trig` from [`gimbal_trig`](Self::gimbal_trig) of the same state).
+    pub fn momentum_body_nms_trig(&self, x: &RigidState, trig: Option<&GimbalTrig>) -> Vec3 {
+        match (&self.cmg, trig) {
+            (Some(c), Some(t)) => x.h_body_nms + c.momentum_body_nms_trig(t),
+            _ => self.momentum_body_nms(x),
+        }
+    }
+
     /// Time derivative of the state under `loads`.
     pub fn derivative(&self, x: &RigidState, loads: &Loads) -> RigidState {
+        self.derivative_trig(x, loads, None)
+    }
+
+    /// [`derivative`](Self::derivative), with `(sin β_p, cos β_p)` of `x.beta_rad` given
+    /// (or `None`: computed here).
+    pub fn derivative_trig(
+        &self,
+        x: &RigidState,
+        loads: &Loads,
+        trig: Option<&GimbalTrig>,
+    ) -> RigidState {
         let c = dcm_from_quat(&x.q_body_eci);
         let g = gravity_acceleration(&self.gravity, self.mu_m3_s2, &x.r_eci_m);
-        let accel = g + c.transpose() * loads.force_body_n / x.mass_kg;
+        let accel = if loads.force_body_n == Vec3::zeros() {
+            // g + Cᵗ·0/m = g exactly: skip the product.
+            g
+        } else {
+            g + c.transpose() * loads.force_body_n / x.mass_kg
+        };
         let omega = x.omega_body_rad_s;
         let (h_cmg, m_cmg, beta_dot, rate_dot) = match &self.cmg {
             Some(cmg) => {
                 let u = &loads.gimbal_rate_cmd_rad_s;
                 let rates = cmg.rates(&x.beta_rate_rad_s, u);
-                let (h, m) = cmg.momentum_and_torque(&x.beta_rad, &rates);
+                let (h, m) = match trig {
+                    Some(t) => cmg.momentum_and_torque_trig(t, &rates),
+                    None => cmg.momentum_and_torque(&x.beta_rad, &rates),
+                };
                 (
                     h,
                     m,
@@ -135,11 +169,13 @@ impl RigidBody {
         let big_g = self.inertia_kg_m2 * omega + x.h_body_nms + h_cmg;
         let mut m_ext = loads.torque_ext_body_nm;
         if self.gravity_gradient {
-            m_ext += crate::env::gravity_gradient_torque(
-                self.mu_m3_s2,
-                &(c * x.r_eci_m),
-                &self.inertia_kg_m2,
-            );
+            // `crate::env::gravity_gradient_torque`, M = 3μ/r⁵ (r_b × J r_b), with |r_b| taken
+            // from the inertial r (a rotation keeps the norm): the sqrt and the division no
+            // longer wait for C(Λ) and share r² with the gravity term.
+            let r_b = c * x.r_eci_m;
+            let r2 = x.r_eci_m.norm_squared();
+            let r = r2.sqrt();
+            m_ext += r_b.cross(&(self.inertia_kg_m2 * r_b)) * (3.0 * self.mu_m3_s2 / (r2 * r2 * r));
         }
         let omega_dot = self.inertia_inv
             * (loads.torque_actuator_body_nm + m_cmg + m_ext - omega.cross(&big_g));

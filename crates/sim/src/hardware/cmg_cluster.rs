@@ -5,6 +5,7 @@
 //! Gimbal rate actually achieved: without lag `β̇ = Sat(β̇_hw, u)`; with lag `T_s > 0`,
 //! `β̈ = (Sat(β̇_hw, u) − β̇)/T_s`. A stuck gimbal has `β̇ = 0`; a rotor that is off has
 //! zero momentum (it contributes neither to `H` nor to the torque).
+use crate::dynamics::gimbal_trig::{GimbalTrig, gimbal_trig};
 use gnc_core::cmg::{Cluster2Spe, Gimbals};
 use gnc_core::{Mat3, Vec3};
 
@@ -88,11 +89,18 @@ impl CmgHardware {
     /// Momentum `H` and torque `M^g = −h_g R A_h(β) β̇` together (body axes), over the
     /// rotors that spin — one `sin_cos` per gimbal (the integrator's hot path).
     pub fn momentum_and_torque(&self, beta: &Gimbals, rates: &Gimbals) -> (Vec3, Vec3) {
+        self.momentum_and_torque_trig(&gimbal_trig(beta), rates)
+    }
+
+    /// [`momentum_and_torque`](Self::momentum_and_torque) from `(sin β_p, cos β_p)`
+    /// already known (the RK4 stages carry them by angle addition, see
+    /// [`crate::dynamics::gimbal_trig`]).
+    pub fn momentum_and_torque_trig(&self, trig: &GimbalTrig, rates: &Gimbals) -> (Vec3, Vec3) {
         let m = self.mask();
         let mut h = Vec3::zeros();
         let mut hdot = Vec3::zeros();
         for p in 0..4 {
-            let (s, c) = beta[p].sin_cos();
+            let (s, c) = trig[p];
             let w = rates[p] * m[p];
             if p < 2 {
                 // h_p = (c, s, 0), ∂h_p/∂β_p = (−s, c, 0)
@@ -111,6 +119,17 @@ impl CmgHardware {
     /// Rotor momentum `H = h_g R Σ_p on h_p(β)` (N·m·s, body axes).
     pub fn momentum_body_nms(&self, beta: &Gimbals) -> Vec3 {
         self.momentum_and_torque(beta, &[0.0; 4]).0
+    }
+
+    /// [`momentum_body_nms`](Self::momentum_body_nms) from `(sin β_p, cos β_p)`.
+    pub fn momentum_body_nms_trig(&self, trig: &GimbalTrig) -> Vec3 {
+        self.momentum_and_torque_trig(trig, &[0.0; 4]).0
+    }
+
+    /// True when the achieved gimbal rates are the (limited) held command, constant over an
+    /// integration step: no servo lag.
+    pub fn rates_are_held(&self) -> bool {
+        self.servo_lag_s <= 0.0
     }
 
     /// Torque on the body `M^g = −h_g R A_h(β) β̇` over the rotors that spin (N·m).

@@ -1,29 +1,44 @@
 //! MCAP writer for simulation runs: JSON messages described by JSON Schemas, in
 //! zstd-compressed chunks, which is what Foxglove reads without any extension.
 //!
+//! Threads. [`McapLog::write`] only serializes the message to JSON into a batch buffer; a
+//! dedicated thread ([`super::writer_thread`]) owns the `mcap::Writer` and does the
+//! chunking, zstd compression, indexing and I/O, in the order the messages were written
+//! (the file's bytes are the same as with a single thread). [`McapLog::write_deferred`]
+//! leaves even the JSON formatting to that thread. A batch is handed over every 32 KiB of
+//! serialized messages or 256 messages, with at most two batches queued: memory stays
+//! bounded and the simulation only waits if the writer falls behind.
+//!
 //! Crash behaviour. Each chunk is assembled in memory and reaches the file in one write when
 //! it closes (past [`CHUNK_SIZE`] bytes of uncompressed messages, or on [`McapLog::flush`]);
 //! the file never holds a chunk with a provisional (later patched) header. A run that dies without running
 //! destructors (SIGKILL, abort) therefore leaves: the header, every closed chunk, perhaps part
 //! of the small index records that follow a chunk, and no summary, footer or end magic. It
-//! loses the messages of the open chunk only. On such a file `mcap::MessageStream` yields
+//! loses the messages of the open chunk, of the batch being filled and of the batches not
+//! yet taken by the writer thread (at most 4 batches besides the open chunk: with messages
+//! under 256 bytes, less than one more chunk). On such a file `mcap::MessageStream` yields
 //! every message of every complete chunk and then `Err(McapError::UnexpectedEof)` as its last
 //! item; with `mcap::read::Options::IgnoreEndMagic` a file that stops exactly at a record
 //! boundary (as after `flush()`) ends cleanly instead. `mcap::Summary::read` fails with
 //! `McapError::BadMagic`, so indexed reads need the file rewritten first (`mcap recover`).
-//! `flush()` hands the bytes to the OS but does not `fsync`; `finish()` does.
+//! `flush()` waits for the writer thread and hands the bytes to the OS but does not `fsync`;
+//! `finish()` does.
 //!
 //! An early return through `?` or a panic that unwinds still drops the [`McapLog`], and the
 //! drop finishes the file (summary, footer), so those paths leave a complete, indexed file.
+//! A write error met by the thread is returned by a later `write` (when the next batch is
+//! handed over), by `flush` or by `finish`.
 //!
 //! Non-finite `f64` values are serialized by `serde_json` as `null`.
-use std::collections::BTreeMap;
 use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
-use mcap::records::MessageHeader;
 use serde_json::{Map, Value, json};
+
+use mcap::records::MessageHeader;
+
+use super::writer_thread::{Batch, FileWriter, ThreadError, WriterThread, begin_entry, patch_len};
 
 /// Target uncompressed size of a chunk: a chunk is closed once it holds more than this.
 /// At most about this much logged data is lost if the process is killed hard.
@@ -33,8 +48,6 @@ pub const CHUNK_SIZE: u64 = 256 * 1024;
 pub const SCHEMA_ENCODING: &str = "jsonschema";
 /// The message encoding of every channel.
 pub const MESSAGE_ENCODING: &str = "json";
-
-type FileWriter = mcap::Writer<BufWriter<File>>;
 
 /// A channel of an open [`McapLog`] (the MCAP channel id).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -90,14 +103,14 @@ struct ChannelState {
 /// An MCAP file being written. Call [`finish`](Self::finish) at the end of a run; if the
 /// value is dropped instead, the file is finished on a best-effort basis.
 pub struct McapLog {
-    /// `None` once finished.
-    writer: Option<FileWriter>,
+    /// The writer thread; `None` once finished.
+    thread: Option<WriterThread>,
     path: PathBuf,
     /// Indexed by MCAP channel id (ids are handed out from 1 upwards).
     channels: Vec<Option<ChannelState>>,
     messages: u64,
-    /// Reused serialization buffer.
-    buf: Vec<u8>,
+    /// The batch being filled (see [`super::writer_thread`]).
+    batch: Batch,
 }
 
 impl McapLog {
@@ -131,12 +144,14 @@ impl McapLog {
         let writer = options
             .create(BufWriter::new(file))
             .map_err(|e| mcap_err(path, "writing the header", e))?;
+        let thread =
+            WriterThread::spawn(writer).map_err(|e| io_err("starting the writer thread", e))?;
         Ok(Self {
-            writer: Some(writer),
+            thread: Some(thread),
             path: path.to_path_buf(),
             channels: Vec::new(),
             messages: 0,
-            buf: Vec::with_capacity(1024),
+            batch: Batch::new(),
         })
     }
 
@@ -165,13 +180,15 @@ impl McapLog {
             what: "schema",
             source,
         })?;
-        let writer = writer_mut(&mut self.writer, &self.path)?;
-        let schema_id = writer
-            .add_schema(schema_name, SCHEMA_ENCODING, &schema)
-            .map_err(|e| mcap_err(&self.path, "adding a schema", e))?;
-        let id = writer
-            .add_channel(schema_id, topic, MESSAGE_ENCODING, &BTreeMap::new())
-            .map_err(|e| mcap_err(&self.path, "adding a channel", e))?;
+        let id = thread_mut(&mut self.thread, &self.path)?
+            .add_channel(
+                schema_name,
+                SCHEMA_ENCODING,
+                schema,
+                topic,
+                MESSAGE_ENCODING,
+            )
+            .map_err(|e| thread_err(&self.path, "adding a channel", e))?;
         let index = usize::from(id);
         if self.channels.len() <= index {
             self.channels.resize_with(index + 1, || None);
@@ -202,62 +219,130 @@ impl McapLog {
                 id: ch.0,
             });
         };
-        self.buf.clear();
-        serde_json::to_writer(&mut self.buf, msg).map_err(|source| LogError::Json {
-            path: self.path.clone(),
-            topic: state.topic.clone(),
-            what: "message",
-            source,
-        })?;
+        let buf = &mut self.batch.bytes;
+        let start = begin_entry(buf, ch.0, state.next_sequence, log_time_ns);
+        if let Err(source) = serde_json::to_writer(&mut *buf, msg) {
+            buf.truncate(start);
+            return Err(LogError::Json {
+                path: self.path.clone(),
+                topic: state.topic.clone(),
+                what: "message",
+                source,
+            });
+        }
+        patch_len(buf, start);
+        self.batch.order.push(0);
+        state.next_sequence = state.next_sequence.wrapping_add(1);
+        self.messages += 1;
+        if self.batch.is_full() {
+            self.hand_over()?;
+        }
+        Ok(())
+    }
+
+    /// Like [`write`](Self::write), but the message is copied and serialized to JSON by the
+    /// writer thread (same bytes in the file), which takes the formatting off the caller's
+    /// thread. For the plain message structs of a run (`Copy`: numbers, arrays, flags), whose
+    /// serialization cannot fail; an error would come back from a later call.
+    pub fn write_deferred<T: serde::Serialize + Copy + Send + 'static>(
+        &mut self,
+        ch: ChannelId,
+        log_time_ns: u64,
+        msg: &T,
+    ) -> Result<(), LogError> {
+        let Some(state) = self
+            .channels
+            .get_mut(usize::from(ch.0))
+            .and_then(Option::as_mut)
+        else {
+            return Err(LogError::UnknownChannel {
+                path: self.path.clone(),
+                id: ch.0,
+            });
+        };
         let header = MessageHeader {
             channel_id: ch.0,
             sequence: state.next_sequence,
             log_time: log_time_ns,
             publish_time: log_time_ns,
         };
-        let Some(writer) = self.writer.as_mut() else {
-            return Err(finished_err(&self.path));
-        };
-        writer
-            .write_to_known_channel(&header, &self.buf)
-            .map_err(|e| mcap_err(&self.path, "writing a message", e))?;
+        if self.batch.push(header, *msg).is_none() {
+            // More than 255 message types in one batch: serialize here instead.
+            return self.write(ch, log_time_ns, msg);
+        }
         state.next_sequence = state.next_sequence.wrapping_add(1);
         self.messages += 1;
+        if self.batch.is_full() {
+            self.hand_over()?;
+        }
+        Ok(())
+    }
+
+    /// Hands the batch being filled to the writer thread.
+    fn hand_over(&mut self) -> Result<(), LogError> {
+        let thread = thread_mut(&mut self.thread, &self.path)?;
+        let batch = std::mem::take(&mut self.batch);
+        self.batch = thread
+            .submit(batch)
+            .map_err(|e| thread_err(&self.path, "writing a message", e))?;
         Ok(())
     }
 
     /// Closes the current chunk (if any) and hands everything written so far to the OS, so
     /// that a hard kill from here on loses nothing before this point. Does not `fsync`.
     pub fn flush(&mut self) -> Result<(), LogError> {
-        let writer = writer_mut(&mut self.writer, &self.path)?;
-        writer
+        if !self.batch.is_empty() {
+            self.hand_over()?;
+        }
+        thread_mut(&mut self.thread, &self.path)?
             .flush()
-            .map_err(|e| mcap_err(&self.path, "flushing", e))
+            .map_err(|e| thread_err(&self.path, "flushing", e))
     }
 
     /// Writes the summary section and footer, flushes and syncs the file. Returns the number
     /// of messages written.
     pub fn finish(mut self) -> Result<u64, LogError> {
-        let Some(writer) = self.writer.take() else {
+        self.finish_inner()?;
+        Ok(self.messages)
+    }
+
+    fn finish_inner(&mut self) -> Result<(), LogError> {
+        if !self.batch.is_empty() {
+            self.hand_over()?;
+        }
+        let Some(thread) = self.thread.take() else {
             return Err(finished_err(&self.path));
         };
-        finish_writer(&self.path, writer)?;
-        Ok(self.messages)
+        let writer = thread
+            .join()
+            .map_err(|e| thread_err(&self.path, "writing a message", e))?;
+        finish_writer(&self.path, writer)
     }
 }
 
-fn writer_mut<'w>(
-    writer: &'w mut Option<FileWriter>,
+fn thread_mut<'w>(
+    thread: &'w mut Option<WriterThread>,
     path: &Path,
-) -> Result<&'w mut FileWriter, LogError> {
-    writer.as_mut().ok_or_else(|| finished_err(path))
+) -> Result<&'w mut WriterThread, LogError> {
+    thread.as_mut().ok_or_else(|| finished_err(path))
+}
+
+fn thread_err(path: &Path, what: &'static str, e: ThreadError) -> LogError {
+    match e {
+        ThreadError::Mcap(e) => mcap_err(path, what, e),
+        ThreadError::Gone => LogError::Io {
+            path: path.to_path_buf(),
+            what,
+            source: std::io::Error::other("the MCAP writer thread stopped"),
+        },
+    }
 }
 
 impl Drop for McapLog {
     fn drop(&mut self) {
-        if let Some(writer) = self.writer.take() {
+        if self.thread.is_some() {
             // Best effort: there is nobody to report to here.
-            let _ = finish_writer(&self.path, writer);
+            let _ = self.finish_inner();
         }
     }
 }
@@ -372,14 +457,14 @@ mod tests {
     use serde::Serialize;
     use std::sync::atomic::{AtomicU32, Ordering};
 
-    #[derive(Serialize)]
+    #[derive(Clone, Copy, Serialize)]
     struct State {
         t_s: f64,
         q: [f64; 4],
         w_rad_s: [f64; 3],
     }
 
-    #[derive(Serialize)]
+    #[derive(Clone, Copy, Serialize)]
     struct Cmd {
         u: [f64; 3],
         mode: &'static str,
@@ -565,6 +650,52 @@ mod tests {
     }
 
     #[test]
+    fn deferred_serialization_writes_the_same_file() {
+        // The same messages through `write` only, and through a mix of `write` and
+        // `write_deferred`: byte-identical files (same records, same order, same JSON).
+        let a = TempPath::new("sync");
+        let b = TempPath::new("deferred");
+        for (path, deferred) in [(&a.0, false), (&b.0, true)] {
+            let mut log = McapLog::create(path).unwrap();
+            let chs = open_three(&mut log);
+            for i in 0..2000_u64 {
+                let t_ns = i * 10_000_000;
+                let cmd = Cmd {
+                    u: [i as f64, f64::NAN, -1.0 / 3.0],
+                    mode: "hold",
+                    sat: i % 3 == 0,
+                    k: i as u32,
+                };
+                if deferred {
+                    log.write_deferred(chs[0], t_ns, &state(i)).unwrap();
+                    log.write(chs[1], t_ns, &cmd).unwrap();
+                    log.write_deferred(chs[2], t_ns + 1, &state(i)).unwrap();
+                    log.write_deferred(chs[1], t_ns + 2, &cmd).unwrap();
+                } else {
+                    log.write(chs[0], t_ns, &state(i)).unwrap();
+                    log.write(chs[1], t_ns, &cmd).unwrap();
+                    log.write(chs[2], t_ns + 1, &state(i)).unwrap();
+                    log.write(chs[1], t_ns + 2, &cmd).unwrap();
+                }
+                if i == 700 {
+                    log.flush().unwrap();
+                }
+            }
+            assert_eq!(log.finish().unwrap(), 8000);
+        }
+        let (fa, fb) = (std::fs::read(&a.0).unwrap(), std::fs::read(&b.0).unwrap());
+        assert!(
+            fa == fb,
+            "files differ ({} vs {} bytes)",
+            fa.len(),
+            fb.len()
+        );
+        let (msgs, err) = stream(&fb, false);
+        assert!(err.is_none(), "{err:?}");
+        assert_eq!(msgs.len(), 8000);
+    }
+
+    #[test]
     fn small_chunks() {
         // 3000 messages of ~100 bytes are > 256 KiB uncompressed: several chunks.
         let tmp = TempPath::new("chunks");
@@ -648,7 +779,7 @@ mod tests {
     }
 
     #[test]
-    fn hard_kill_without_flush_loses_at_most_the_open_chunk() {
+    fn hard_kill_without_flush_loses_at_most_the_last_two_chunks() {
         let tmp = TempPath::new("killed_no_flush");
         let mut log = McapLog::create(&tmp.0).unwrap();
         let chs = open_three(&mut log);
@@ -673,10 +804,16 @@ mod tests {
         assert!(!on_disk.is_empty());
         let expected: usize = on_disk.iter().map(|idx| in_chunk(idx)).sum();
         assert_eq!(msgs.len(), expected);
-        // Everything else was in the chunk still open at the snapshot.
-        assert_eq!(on_disk.len() + 1, summary.chunk_indexes.len());
-        let last = summary.chunk_indexes.last().unwrap();
-        assert_eq!(msgs.len() + in_chunk(last), 4500);
+        // Everything else was in the chunk still open at the snapshot or in the batches the
+        // writer thread had not yet taken (≤ 4 × 32 KiB < CHUNK_SIZE): at most the
+        // last two chunks.
+        let lost = summary.chunk_indexes.len() - on_disk.len();
+        assert!((1..=2).contains(&lost), "{lost} chunks not on disk");
+        let in_lost: usize = summary.chunk_indexes[on_disk.len()..]
+            .iter()
+            .map(in_chunk)
+            .sum();
+        assert_eq!(msgs.len() + in_lost, 4500);
         // And the snapshot is a prefix of the full log.
         let (full, _) = stream(&bytes, false);
         assert_eq!(full[..msgs.len()], msgs[..]);

@@ -1,5 +1,6 @@
 //! Propagation of one minor frame with the integration split at every on/off edge.
-use crate::dynamics::{Loads, RigidBody, RigidState, rk4_step};
+use crate::dynamics::gimbal_trig::{GimbalTrig, IncrementCache};
+use crate::dynamics::{Loads, RigidBody, RigidState, rk4_step_trig};
 use crate::env::magnetic_dipole::dipole_field_eci_t;
 use crate::hardware::magnetorquer::Magnetorquers;
 use crate::hardware::thruster_bank::ThrusterBank;
@@ -14,9 +15,15 @@ pub struct Pulses {
 
 /// Integrates `[t, t + T_q)` with RK4 steps of at most `h`, stopping exactly at every
 /// thruster and magnetorquer window edge; loads are constant inside each segment.
+/// `trig0`: `(sin β, cos β)` of `x0`'s gimbal angles if already known (see
+/// [`RigidBody::gimbal_trig`]); the first step uses it instead of recomputing it. `cache`
+/// carries the stage increments across frames (see [`IncrementCache`]).
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn propagate_frame(
     body: &RigidBody,
     x0: &RigidState,
+    trig0: Option<&GimbalTrig>,
+    cache: &mut IncrementCache,
     base: &Loads,
     pulses: &Pulses,
     t_s: f64,
@@ -42,6 +49,7 @@ pub(crate) fn propagate_frame(
     let cuts = &mut cuts[..n_cuts];
     cuts.sort_by(f64::total_cmp);
     let mut x = *x0;
+    let mut trig0 = trig0;
     let mut t0 = t_s;
     for &te in cuts.iter() {
         let seg = te - t0;
@@ -65,7 +73,13 @@ pub(crate) fn propagate_frame(
         let n = (seg / h_max_s - 1e-9).ceil().max(1.0);
         let step = seg / n;
         for _ in 0..n as u64 {
-            x = rk4_step(body, &x, &loads, step);
+            x = match trig0.take() {
+                Some(t0) => rk4_step_trig(body, &x, Some(t0), &loads, step, cache),
+                None => {
+                    let t = body.gimbal_trig(&x);
+                    rk4_step_trig(body, &x, t.as_ref(), &loads, step, cache)
+                }
+            };
         }
         t0 = te;
     }

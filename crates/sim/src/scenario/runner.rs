@@ -17,13 +17,14 @@ use super::topics::{
 };
 use super::validate::inertia_matrix;
 use crate::SimError;
+use crate::dynamics::gimbal_trig::IncrementCache;
 use crate::dynamics::{Loads, RigidBody, RigidState};
 use crate::env::magnetic_dipole::dipole_field_eci_t;
 use crate::env::{Gravity, J2_EGM96, MU_EARTH_M3_S2, R_EARTH_EQ_M, circular_orbit_state};
 use crate::hardware::cmg_cluster::CmgHardware;
 use crate::hardware::{AttitudeSensor, SensorNoise};
 use crate::log::mcap_log::McapLog;
-use gnc_core::attitude::{attitude_error, dcm_from_quat, euler312_from_quat, quat_from_euler312};
+use gnc_core::attitude::{dcm_from_quat, euler312_from_quat, orbital_frame, quat_from_euler312};
 use gnc_core::cmg::envelope::{envelope_ratio, gimbal_angles_on_surface};
 use gnc_core::cmg::{CmgActuator, CmgActuatorParams, Gimbals};
 use gnc_core::control::AttitudeLawParams;
@@ -114,6 +115,24 @@ fn initial_gimbals(hw: &CmgHardware, c: &CmgConfig) -> Result<Gimbals, SimError>
             allowed: "inside the cluster's momentum envelope",
         })
     })
+}
+
+/// True attitude error of `x` against `guidance` at `t`: the angle `2 atan2(|e|, |e0|)` and
+/// the 3-1-2 angles of the error quaternion `e = Λ̃^p ∘ Λ` (scalar part ≥ 0), in arc-seconds;
+/// NaN where the orbital frame is undefined. The same operations as
+/// `AttitudeGuidance::target` + `attitude_error` (so the same bits) without the rate terms
+/// those also compute.
+fn truth_error(guidance: &AttitudeGuidance, t_s: f64, x: &RigidState) -> (f64, [f64; 3]) {
+    match orbital_frame(&x.r_eci_m, &x.v_eci_m_s, &Vec3::zeros()) {
+        Some(o) => {
+            let q_target_eci = o.q_orb_eci * guidance.relative(t_s).q_rel;
+            let e = q_target_eci.conjugate() * x.q_body_eci;
+            let e = if e.w < 0.0 { -e } else { e };
+            let angle = 2.0 * e.imag().norm().atan2(e.w.abs()) * ARCSEC_PER_RAD;
+            (angle, arr3(&(euler312_from_quat(&e) * ARCSEC_PER_RAD)))
+        }
+        None => (f64::NAN, [f64::NAN; 3]),
+    }
 }
 
 fn finite_state(x: &RigidState) -> bool {
@@ -335,6 +354,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
         limited: 0,
     };
 
+    let mut increments = IncrementCache::default();
     for frame in 0..=n_frames {
         t = frame as f64 * t_q;
         if let (Some(fl), Some(hw)) = (&failure, body.cmg.as_mut()) {
@@ -349,7 +369,10 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
                 fsw.actuator_mut().set_failed(Some(idx));
             }
         }
-        let h_total = body.momentum_body_nms(&x);
+        // sin/cos of the gimbal angles once per frame: the momentum below and the first
+        // integration stage share them.
+        let trig0 = body.gimbal_trig(&x);
+        let h_total = body.momentum_body_nms_trig(&x, trig0.as_ref());
         let b_body = if pulses.magnetorquers.is_some() {
             dcm_from_quat(&x.q_body_eci) * dipole_field_eci_t(&x.r_eci_m, epoch_s + t)
         } else {
@@ -392,22 +415,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
         max_torque = max_torque.max(torque.amax());
 
         // True error against the same guidance programme, from the true state.
-        let (angle, axes) = match truth_guidance.target(t, &x.r_eci_m, &x.v_eci_m_s) {
-            Some(tgt) => {
-                let e = attitude_error(
-                    &x.q_body_eci,
-                    &x.omega_body_rad_s,
-                    &tgt.q_target_eci,
-                    &tgt.omega_target_rad_s,
-                );
-                let angle = 2.0 * e.q_err.imag().norm().atan2(e.q_err.w.abs()) * ARCSEC_PER_RAD;
-                (
-                    angle,
-                    arr3(&(euler312_from_quat(&e.q_err) * ARCSEC_PER_RAD)),
-                )
-            }
-            None => (f64::NAN, [f64::NAN; 3]),
-        };
+        let (angle, axes) = truth_error(&truth_guidance, t, &x);
         if angle > 60.0 {
             last_above_60 = t;
         }
@@ -415,8 +423,13 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
             stats.add(angle, &axes);
         }
 
+        let log_frame = frame % log_every == 0;
+        // The CMG message feeds the statistics (control frames) and the log/series.
+        let want_cmg = tm.control_frame
+            || (log_frame
+                && (opts.record_series || log.as_ref().is_some_and(|(_, ch)| ch.cmg.is_some())));
         let cmg_msg = match (&app, body.cmg.as_ref()) {
-            (FlightApp::Cmg(fsw), Some(hw)) => {
+            (FlightApp::Cmg(fsw), Some(hw)) if want_cmg => {
                 let ct = fsw.actuator().telemetry();
                 let u = out.loads.gimbal_rate_cmd_rad_s;
                 let rates = hw.rates(&x.beta_rate_rad_s, &u);
@@ -465,11 +478,11 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
             _ => None,
         };
 
-        if frame % log_every == 0 {
+        if log_frame {
             if let Some((log, ch)) = log.as_mut() {
                 let ts = epoch_ns + (t * 1e9).round() as u64;
                 if let Some(c) = ch.truth {
-                    log.write(
+                    log.write_deferred(
                         c,
                         ts,
                         &TruthMsg {
@@ -485,7 +498,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
                     )?;
                 }
                 if let Some(c) = ch.sensor {
-                    log.write(
+                    log.write_deferred(
                         c,
                         ts,
                         &SensorMsg {
@@ -499,7 +512,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
                     )?;
                 }
                 if let Some(c) = ch.fsw {
-                    log.write(
+                    log.write_deferred(
                         c,
                         ts,
                         &FswMsg {
@@ -517,7 +530,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
                     )?;
                 }
                 if let Some(c) = ch.actuator {
-                    log.write(
+                    log.write_deferred(
                         c,
                         ts,
                         &ActuatorMsg {
@@ -529,13 +542,13 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
                     )?;
                 }
                 if let (Some(c), Some(m)) = (ch.cmg, &cmg_msg) {
-                    log.write(c, ts, m)?;
+                    log.write_deferred(c, ts, m)?;
                 }
                 if let (Some(c), Some(cmd)) = (ch.thruster_cmd, &last_thr)
                     && (cmd.t_r_s - t).abs() < 0.5 * t_q
                 {
                     let a = &cmd.allocation;
-                    log.write(
+                    log.write_deferred(
                         c,
                         ts,
                         &ThrusterCmdMsg {
@@ -551,7 +564,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
                 }
                 if let (Some(c), Some(bank)) = (ch.thruster_state, &pulses.thrusters) {
                     let l = bank.loads_at(t);
-                    log.write(
+                    log.write_deferred(
                         c,
                         ts,
                         &ThrusterStateMsg {
@@ -573,7 +586,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
                                 p.plan.on_times_s,
                             )
                         });
-                    log.write(
+                    log.write_deferred(
                         c,
                         ts,
                         &MagneticMsg {
@@ -588,7 +601,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
                     )?;
                 }
                 if let Some(c) = ch.attitude_error {
-                    log.write(
+                    log.write_deferred(
                         c,
                         ts,
                         &AttErrMsg {
@@ -633,7 +646,18 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
             p(frame as f64 / n_frames as f64);
         }
 
-        x = propagate_frame(&body, &x, &out.loads, &pulses, t, t_q, h, epoch_s);
+        x = propagate_frame(
+            &body,
+            &x,
+            trig0.as_ref(),
+            &mut increments,
+            &out.loads,
+            &pulses,
+            t,
+            t_q,
+            h,
+            epoch_s,
+        );
         if !finite_state(&x) {
             // The log (dropped on return) keeps every message written so far.
             return Err(SimError::Diverged {
