@@ -206,7 +206,7 @@ fn the_default_eop_error_is_what_the_docs_state() {
     let m1 = gcrf_to_itrf(e, &EarthOrientation::new(0.5, 0.0, 0.0).unwrap());
     let r_itrf = Vector3::new(WGS84_A_M, 0.0, 0.0);
     let shift = (m1 * m0.transpose() * r_itrf - r_itrf).norm();
-    let expected = 0.5 * OMEGA_EARTH_RAD_S * 1.002_737_811_911_354_48 / 1.002_737_9 * WGS84_A_M;
+    let expected = 0.5 * OMEGA_EARTH_RAD_S * 1.002_737_811_911_354_6 / 1.002_737_9 * WGS84_A_M;
     assert!((shift - expected).abs() < 0.5, "{shift} vs {expected}");
     // x_p = 0.3″ tilts the pole: a polar surface point moves by 0.3″ × b ≈ 9.2 m
     let m2 = gcrf_to_itrf(
@@ -336,7 +336,7 @@ proptest! {
         // a point's position is recovered to a few ulp of |r| (1e-9 m below ~1000 km
         // altitude); its coordinates where they are unique (outside the evolute)
         prop_assert!((r2 - r).norm() <= 4.0 * f64::EPSILON * r.norm().max(WGS84_A_M), "{}", (r2 - r).norm());
-        if alt > -6.3e6 + 1e5 && alt > -WGS84_B_M * 0.9 {
+        if alt > -0.9 * WGS84_B_M {
             prop_assert!((back.alt_m - alt).abs() <= 4.0 * f64::EPSILON * r.norm().max(WGS84_A_M));
         }
     }
@@ -356,4 +356,71 @@ proptest! {
         let r2 = itrf_from_geodetic(&g);
         prop_assert!((r2 - r).norm() <= 1e-8, "{}", (r2 - r).norm());
     }
+}
+
+/// CPU time of this thread (s) from `/proc/thread-self/stat` (utime + stime, in the
+/// kernel's 100 Hz ticks): a cost measure that a loaded machine does not inflate the way
+/// it inflates wall-clock benches.
+fn thread_cpu_s() -> f64 {
+    let stat = std::fs::read_to_string("/proc/thread-self/stat").unwrap_or_default();
+    let after = stat.rsplit_once(')').map(|(_, s)| s).unwrap_or("");
+    let fields: Vec<&str> = after.split_whitespace().collect();
+    let ticks = |i: usize| {
+        fields
+            .get(i)
+            .and_then(|s| s.parse::<f64>().ok())
+            .unwrap_or(0.0)
+    };
+    // fields after the command name start at field 3 ("state"): utime is 14, stime 15
+    (ticks(11) + ticks(12)) / 100.0
+}
+
+/// Cost per call in CPU time (run: `cargo test --release -p sim --test env_frames --
+/// --ignored --nocapture cpu_cost`). A forward-moving 10 Hz loop (interpolation cache
+/// hits) and random dates (four nodes each).
+#[test]
+#[ignore]
+fn cpu_cost() {
+    let e0 = parse_utc("utc", "2015-01-22T08:00:00Z").unwrap();
+    let eop = EarthOrientation::new(0.3, 1e-6, 2e-6).unwrap();
+    let n = 2_000_000;
+    let mut acc = 0.0;
+    let c0 = thread_cpu_s();
+    for i in 0..n {
+        let e = e0 + hifitime::Duration::from_seconds(0.1 * i as f64);
+        acc += gcrf_to_itrf(std::hint::black_box(e), &eop)[(0, 1)];
+    }
+    let c1 = thread_cpu_s();
+    for i in 0..n / 20 {
+        let e = e0 + hifitime::Duration::from_seconds(86_400.0 * 3.7 * i as f64);
+        acc += gcrf_to_itrf(std::hint::black_box(e), &eop)[(0, 1)];
+    }
+    let c2 = thread_cpu_s();
+    let r = itrf_from_geodetic(&Geodetic {
+        lat_rad: 0.7,
+        lon_rad: -1.2,
+        alt_m: 600e3,
+    });
+    for i in 0..n {
+        let g = geodetic_from_itrf(&std::hint::black_box(r * (1.0 + 1e-9 * i as f64)));
+        acc += g.alt_m;
+    }
+    let c3 = thread_cpu_s();
+    for i in 0..n {
+        let g = Geodetic {
+            lat_rad: 0.7,
+            lon_rad: -1.2,
+            alt_m: 600e3 + i as f64 * 1e-3,
+        };
+        acc += itrf_from_geodetic(&std::hint::black_box(g)).z;
+    }
+    let c4 = thread_cpu_s();
+    eprintln!(
+        "CPU per call: gcrf_to_itrf {:.0} ns (10 Hz loop), {:.0} ns (random dates); \
+         geodetic_from_itrf {:.0} ns; itrf_from_geodetic {:.0} ns  [{acc:.1e}]",
+        (c1 - c0) / n as f64 * 1e9,
+        (c2 - c1) / (n / 20) as f64 * 1e9,
+        (c3 - c2) / n as f64 * 1e9,
+        (c4 - c3) / n as f64 * 1e9
+    );
 }

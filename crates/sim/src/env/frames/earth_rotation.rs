@@ -7,13 +7,13 @@
 //! * `GMST = ERA + 0.014 506″ + 4612.156 534″ t + 1.391 581 7″ t² − 0.000 000 44″ t³
 //!   − 0.000 029 956″ t⁴ − 0.000 000 036 8″ t⁵`, `t` in Julian centuries of TT (Capitaine
 //!   et al. 2005; TN 36 eq. 5.32; ERFA `eraGmst06`);
-//! * `GAST = GMST + EE` with `EE` from [`super::equinoxes`].
+//! * `GAST = GMST + EE` with `EE = Δψ cos ε_A + CT` from [`super::equinoxes`] (Δψ and CT
+//!   interpolated on 1/8-day nodes, [`super::nutation_nodes`]).
 //!
 //! ΔUT1 comes from [`EarthOrientation`]; zero gives an angle error of `ω ΔUT1` (up to
 //! 0.9 s × 7.29e-5 rad/s = 6.6e-5 rad ≈ 13.5″, ≈ 420 m along the equator).
-use super::equinoxes::equation_of_equinoxes_rad;
-use super::fundamental_arguments::{ARCSEC_TO_RAD, Harmonics, delaunay_rad};
-use super::nutation::nutation_iau2006b;
+use super::fundamental_arguments::ARCSEC_TO_RAD;
+use super::nutation_nodes::slow_terms;
 use super::polar_motion::EarthOrientation;
 use super::precession::mean_obliquity_rad;
 use super::time::{julian_centuries_tt, ut1_days_since_j2000};
@@ -55,20 +55,20 @@ pub fn gmst_rad(epoch: Epoch, eop: &EarthOrientation) -> f64 {
 /// (IAU 2000A) to the 2000B nutation error (≲ 1 mas, see the tests).
 pub fn gast_rad(epoch: Epoch, eop: &EarthOrientation) -> f64 {
     let t = julian_centuries_tt(epoch);
-    let h = Harmonics::at(t);
-    let dpsi = nutation_iau2006b(t, &h).dpsi_rad;
-    gast_from_parts(epoch, eop, t, dpsi, &h)
+    let n = slow_terms(t);
+    gast_from_parts(epoch, eop, t, n.dpsi_rad, n.ct_rad)
 }
 
-/// GAST from the pieces [`super::gcrf_to_itrf`] already has (no second nutation sum).
+/// GAST from the pieces [`super::gcrf_to_itrf`] already has: `GMST + Δψ cos ε_A + CT`
+/// (the equation of the equinoxes of [`super::equinoxes`]).
 pub(crate) fn gast_from_parts(
     epoch: Epoch,
     eop: &EarthOrientation,
     t: f64,
     dpsi_rad: f64,
-    h: &Harmonics,
+    ct_rad: f64,
 ) -> f64 {
-    let ee = equation_of_equinoxes_rad(t, dpsi_rad, mean_obliquity_rad(t), h, &delaunay_rad(t));
+    let ee = dpsi_rad * mean_obliquity_rad(t).cos() + ct_rad;
     (earth_rotation_angle_rad(epoch, eop) + gmst_minus_era_rad(t) + ee).rem_euclid(TAU)
 }
 
@@ -83,7 +83,7 @@ mod tests {
         // MJD 54388.0 = 2007-10-15T00:00 UT1; with ΔUT1 = 0 this is UTC.
         let e = Epoch::from_gregorian(2007, 10, 15, 0, 0, 0, 0, TimeScale::UTC);
         let era = earth_rotation_angle_rad(e, &EarthOrientation::default());
-        assert!((era - 0.402_283_724_002_815_810_2).abs() < 1e-12, "{era}");
+        assert!((era - 0.402_283_724_002_815_8).abs() < 1e-12, "{era}");
     }
 
     #[test]
@@ -91,11 +91,11 @@ mod tests {
         // one sidereal day of UT1 = 86400/1.00273781191135448 s turns ERA by 2π
         let e0 = Epoch::from_gregorian(2015, 1, 22, 8, 0, 0, 0, TimeScale::UTC);
         let eop = EarthOrientation::default();
-        let dt = 86_400.0 / 1.002_737_811_911_354_48;
+        let dt = 86_400.0 / 1.002_737_811_911_354_6;
         let a0 = earth_rotation_angle_rad(e0, &eop);
         let a1 = earth_rotation_angle_rad(e0 + hifitime::Duration::from_seconds(dt), &eop);
         let diff = (a1 - a0 + 1.0).rem_euclid(TAU) - 1.0;
         assert!(diff.abs() < 1e-9, "{diff}");
-        assert!((TAU * 1.002_737_811_911_354_48 / 86_400.0 - OMEGA_EARTH_RAD_S).abs() < 2e-12);
+        assert!((TAU * 1.002_737_811_911_354_6 / 86_400.0 - OMEGA_EARTH_RAD_S).abs() < 2e-12);
     }
 }

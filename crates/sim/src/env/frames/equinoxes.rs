@@ -65,32 +65,26 @@ fn planetary_terms_uas(t: f64, f_rad: f64, d_rad: f64, om_rad: f64) -> f64 {
 }
 
 /// Complementary terms `CT` (rad) at `t` Julian centuries of TT (ERFA `eraEect00`).
-pub fn complementary_terms_rad(t: f64, h: &Harmonics, delaunay_rad: &[f64; 5]) -> f64 {
+pub fn complementary_terms_rad(t: f64, h: &Harmonics) -> f64 {
+    let a = h.args();
     let mut s0 = 0.0;
     for term in CT0.iter().rev() {
         let (c, s) = h.cos_sin(&term.n);
         s0 += term.s * s + term.c * c;
     }
-    s0 += planetary_terms_uas(t, delaunay_rad[2], delaunay_rad[3], delaunay_rad[4]);
+    s0 += planetary_terms_uas(t, a[2], a[3], a[4]);
     let (_, s_om) = h.cos_sin(&[0, 0, 0, 0, 1]);
     let s1 = -0.87 * s_om;
     (s0 + s1 * t) * 1e-6 * ARCSEC_TO_RAD
 }
 
 /// Equation of the equinoxes `Δψ cos ε_A + CT` (rad).
-pub fn equation_of_equinoxes_rad(
-    t: f64,
-    dpsi_rad: f64,
-    eps_a_rad: f64,
-    h: &Harmonics,
-    delaunay_rad: &[f64; 5],
-) -> f64 {
-    dpsi_rad * eps_a_rad.cos() + complementary_terms_rad(t, h, delaunay_rad)
+pub fn equation_of_equinoxes_rad(t: f64, dpsi_rad: f64, eps_a_rad: f64, h: &Harmonics) -> f64 {
+    dpsi_rad * eps_a_rad.cos() + complementary_terms_rad(t, h)
 }
 
 #[cfg(test)]
 mod tests {
-    use super::super::fundamental_arguments::delaunay_rad;
     use super::*;
 
     #[test]
@@ -98,10 +92,7 @@ mod tests {
         // ERFA t_erfa_c.c: eraEect00(2400000.5, 53736.0) = 0.2046085004885125264e-8
         // (|err| < 1e-20 there; here the Delaunay arguments omit their t² terms, < 1e-13 rad).
         let t = (2_453_736.5 - 2_451_545.0) / 36_525.0;
-        let ct = complementary_terms_rad(t, &Harmonics::at(t), &delaunay_rad(t));
-        assert!(
-            (ct - 0.204_608_500_488_512_526_4e-8).abs() < 1e-13,
-            "{ct:e}"
-        );
+        let ct = complementary_terms_rad(t, &Harmonics::at(t));
+        assert!((ct - 2.046_085_004_885_125e-09).abs() < 1e-13, "{ct:e}");
     }
 }

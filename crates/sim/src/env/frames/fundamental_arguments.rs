@@ -28,48 +28,48 @@ pub fn delaunay_rad(t: f64) -> [f64; 5] {
     ]
 }
 
-/// `(cos k a_j, sin k a_j)` for the five arguments and `k = 0..=4`.
+/// `(cos k a_j, sin k a_j)` for the five arguments and `k = −4..=4` (index `k + 4`), so
+/// that a term is four complex products without a branch.
 #[derive(Debug, Clone, Copy)]
 pub struct Harmonics {
-    cos: [[f64; MAX_MULTIPLE + 1]; 5],
-    sin: [[f64; MAX_MULTIPLE + 1]; 5],
+    e: [[(f64, f64); 2 * MAX_MULTIPLE + 1]; 5],
+    args: [f64; 5],
 }
 
 impl Harmonics {
     /// Harmonics of the Delaunay arguments at `t` Julian centuries of TT.
     pub fn at(t: f64) -> Self {
-        let args = delaunay_rad(t);
-        let mut cos = [[0.0; MAX_MULTIPLE + 1]; 5];
-        let mut sin = [[0.0; MAX_MULTIPLE + 1]; 5];
-        for (j, a) in args.iter().enumerate() {
+        Self::of(&delaunay_rad(t))
+    }
+
+    /// Harmonics of given arguments (rad).
+    pub fn of(args: &[f64; 5]) -> Self {
+        let m = MAX_MULTIPLE;
+        let mut e = [[(1.0, 0.0); 2 * MAX_MULTIPLE + 1]; 5];
+        for (row, a) in e.iter_mut().zip(args) {
             let (s1, c1) = a.sin_cos();
-            cos[j][0] = 1.0;
-            cos[j][1] = c1;
-            sin[j][1] = s1;
-            for k in 2..=MAX_MULTIPLE {
-                cos[j][k] = cos[j][k - 1] * c1 - sin[j][k - 1] * s1;
-                sin[j][k] = sin[j][k - 1] * c1 + cos[j][k - 1] * s1;
+            for k in 1..=m {
+                let (c, s) = row[m + k - 1];
+                let next = (c * c1 - s * s1, s * c1 + c * s1);
+                row[m + k] = next;
+                row[m - k] = (next.0, -next.1);
             }
         }
-        Self { cos, sin }
+        Self { e, args: *args }
+    }
+
+    /// The arguments `l, l', F, D, Ω` (rad).
+    pub fn args(&self) -> &[f64; 5] {
+        &self.args
     }
 
     /// `(cos θ, sin θ)` of `θ = Σ n_j a_j` (each |n_j| ≤ 4).
+    #[inline]
     pub fn cos_sin(&self, n: &[i8; 5]) -> (f64, f64) {
-        let (mut c, mut s) = (1.0, 0.0);
-        for (j, &k) in n.iter().enumerate() {
-            if k == 0 {
-                continue;
-            }
-            let m = k.unsigned_abs() as usize;
-            let (ck, sk) = (
-                self.cos[j][m],
-                if k > 0 {
-                    self.sin[j][m]
-                } else {
-                    -self.sin[j][m]
-                },
-            );
+        let idx = |j: usize| (n[j] + MAX_MULTIPLE as i8) as usize;
+        let (mut c, mut s) = self.e[0][idx(0)];
+        for j in 1..5 {
+            let (ck, sk) = self.e[j][idx(j)];
             (c, s) = (c * ck - s * sk, s * ck + c * sk);
         }
         (c, s)

@@ -5,13 +5,15 @@
 //! * `GAST` = IAU 2006 GMST + IAU 2000B equation of the equinoxes ([`super::gast_rad`]),
 //! * `W` = polar motion with `s′` ([`super::polar_motion`]).
 //!
+//! Nutation and the complementary terms come interpolated on 1/8-day nodes
+//! ([`super::nutation_nodes`], ≤ 0.11 µas from the direct series).
+//!
 //! Equivalent to the CIO-based `W · R₃(ERA) · Q` up to the 2000B model itself; measured
 //! against ERFA `eraC2t06a` (IAU 2006/2000A, the full model) it agrees to < 1 mas over
 //! 1980–2050 (the cost of 2000B), and against the same chain built in ERFA with the 2000B
 //! nutation to a few µas (tests in `crates/sim/tests/env_frames.rs`).
 use super::earth_rotation::gast_from_parts;
-use super::fundamental_arguments::Harmonics;
-use super::nutation::nutation_iau2006b;
+use super::nutation_nodes::slow_terms;
 use super::polar_motion::{EarthOrientation, polar_motion_matrix};
 use super::precession::FukushimaWilliams;
 use super::rotation::r3;
@@ -24,7 +26,7 @@ use nalgebra::Matrix3;
 /// (the 2000B counterpart of ERFA `eraPnm06a`).
 pub fn precession_nutation_matrix(epoch: Epoch) -> Matrix3<f64> {
     let t = julian_centuries_tt(epoch);
-    let n = nutation_iau2006b(t, &Harmonics::at(t));
+    let n = slow_terms(t);
     FukushimaWilliams::at(t).matrix(n.dpsi_rad, n.deps_rad)
 }
 
@@ -36,10 +38,9 @@ pub fn precession_nutation_matrix(epoch: Epoch) -> Matrix3<f64> {
 /// `v_itrf = M v_gcrf − ω⊕ ẑ × r_itrf` with [`super::OMEGA_EARTH_RAD_S`].
 pub fn gcrf_to_itrf(epoch: Epoch, eop: &EarthOrientation) -> Matrix3<f64> {
     let t = julian_centuries_tt(epoch);
-    let h = Harmonics::at(t);
-    let n = nutation_iau2006b(t, &h);
+    let n = slow_terms(t);
     let npb = FukushimaWilliams::at(t).matrix(n.dpsi_rad, n.deps_rad);
-    let gast = gast_from_parts(epoch, eop, t, n.dpsi_rad, &h);
+    let gast = gast_from_parts(epoch, eop, t, n.dpsi_rad, n.ct_rad);
     polar_motion_matrix(eop, t) * r3(gast) * npb
 }
 

@@ -6,7 +6,8 @@
 //! * [`earth_rotation`]: ERA (IAU 2000), GMST (IAU 2006), GAST (IAU 2006 + 2000B equation
 //!   of the equinoxes with its complementary terms), [`OMEGA_EARTH_RAD_S`];
 //! * [`precession`] (IAU 2006, Fukushima–Williams angles incl. frame bias) and
-//!   [`nutation`] (IAU 2000B, 77 terms + planetary offsets, ERFA table);
+//!   [`nutation`] (IAU 2000B, 77 terms + planetary offsets, ERFA table), interpolated on
+//!   1/8-day nodes by [`nutation_nodes`] (≤ 0.11 µas; deterministic in the epoch);
 //! * [`polar_motion`]: [`EarthOrientation`] (ΔUT1, x_p, y_p; zeros by default) and `W`;
 //! * [`gcrf_itrf`]: `r_itrf = W R₃(GAST) NPB r_gcrf` — **equinox based** (IERS TN 36
 //!   §5.1, SOFA `eraC2teqx` form);
@@ -27,6 +28,7 @@ pub mod fundamental_arguments;
 pub mod gcrf_itrf;
 pub mod geodetic;
 pub mod nutation;
+pub mod nutation_nodes;
 pub mod polar_motion;
 pub mod precession;
 pub mod rotation;

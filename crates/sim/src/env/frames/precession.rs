@@ -123,9 +123,9 @@ mod tests {
         // ERFA t_erfa_c.c, eraPfw06 at MJD(TT) 50123.9999, |err| < 1e-16
         let t = (2_450_124.499_9 - 2_451_545.0) / 36_525.0;
         let fw = FukushimaWilliams::at(t);
-        assert!((fw.gamma_bar_rad - -0.224_338_767_099_799_569_9e-5).abs() < 1e-15);
-        assert!((fw.phi_bar_rad - 0.409_101_460_239_131_275_3).abs() < 1e-12);
-        assert!((fw.psi_bar_rad - -0.950_195_417_801_301_557_3e-3).abs() < 1e-14);
-        assert!((fw.eps_a_rad - 0.409_101_431_658_736_733_1).abs() < 1e-12);
+        assert!((fw.gamma_bar_rad - -2.243_387_670_997_995_8e-06).abs() < 1e-15);
+        assert!((fw.phi_bar_rad - 0.409_101_460_239_131_3).abs() < 1e-12);
+        assert!((fw.psi_bar_rad - -0.000_950_195_417_801_301_5).abs() < 1e-14);
+        assert!((fw.eps_a_rad - 0.409_101_431_658_736_75).abs() < 1e-12);
     }
 }
