@@ -11,7 +11,7 @@
 //! Why this choice (issue 5: ≤ 0.01° and ≤ 1–2 µs): the full series (the `vsop87` crate)
 //! costs ≈ 3500 cosines (tens of µs, 15 MB of source to compile) for 0.09″; the 94-term
 //! truncation stays at 2.1″ max (0.0006°) vs DE421 over 1950–2050, ≈ 17× inside the goal,
-//! for ≈ 9.5k instructions a call; Meeus's low-accuracy ch. 25 formula sits right at 0.01°.
+//! for ≈ 8k instructions a call; Meeus's low-accuracy ch. 25 formula sits right at 0.01°.
 //! The 43 distinct frequencies C are integer combinations of eight VSOP87 mean motions
 //! (column `args`), so e^{iCτ} comes from 8 `sin_cos` calls and complex products (plus 4
 //! direct ones), not from 94 cosines.
@@ -64,16 +64,27 @@ struct Term {
     freq: usize,
 }
 
-/// The parsed series: distinct frequencies and the terms that use them.
+/// Terms `terms[start..end]` all belong to coordinate `coord` and power `alpha`.
+#[derive(Debug, Clone, Copy)]
+struct Group {
+    coord: usize,
+    alpha: usize,
+    start: usize,
+    end: usize,
+}
+
+/// The parsed series: distinct frequencies, the terms that use them (sorted by coordinate
+/// and power of τ) and the runs of equal (coordinate, power).
 struct Series {
     phases: Vec<Phase>,
     terms: Vec<Term>,
+    groups: Vec<Group>,
 }
 
 /// Highest power of τ in the embedded table, plus one.
 const MAX_ALPHA: usize = 6;
 
-/// Room for the distinct frequencies of the table (43 used).
+/// Room for the distinct frequencies of the table (43 used); a power of two.
 const MAX_FREQS: usize = 64;
 
 fn parse_args(args: &str, c: f64) -> Result<Phase, String> {
@@ -111,6 +122,7 @@ fn parse_table(text: &str) -> Result<Series, String> {
     let mut series = Series {
         phases: Vec::new(),
         terms: Vec::new(),
+        groups: Vec::new(),
     };
     let mut freqs: Vec<f64> = Vec::new();
     for (n, line) in text.lines().enumerate() {
@@ -151,6 +163,18 @@ fn parse_table(text: &str) -> Result<Series, String> {
             a_sin_b: a * b.sin(),
             freq,
         });
+    }
+    series.terms.sort_by_key(|t| (t.coord, t.alpha));
+    for (i, t) in series.terms.iter().enumerate() {
+        match series.groups.last_mut() {
+            Some(g) if g.coord == t.coord && g.alpha == t.alpha => g.end = i + 1,
+            _ => series.groups.push(Group {
+                coord: t.coord,
+                alpha: t.alpha,
+                start: i,
+                end: i + 1,
+            }),
+        }
     }
     Ok(series)
 }
@@ -215,9 +239,14 @@ fn earth_heliocentric_ecliptic_j2000_au(tau: f64) -> Vector3<f64> {
         };
     }
     let mut r = [0.0; 3];
-    for t in &s.terms {
-        let z = phasors[t.freq % MAX_FREQS];
-        r[t.coord % 3] += (t.a_cos_b * z.c - t.a_sin_b * z.s) * pow[t.alpha % MAX_ALPHA];
+    for g in &s.groups {
+        let mut sum = 0.0;
+        for t in &s.terms[g.start..g.end] {
+            // MAX_FREQS is a power of two and `freq < MAX_FREQS` (checked at parse time).
+            let z = phasors[t.freq & (MAX_FREQS - 1)];
+            sum += t.a_cos_b * z.c - t.a_sin_b * z.s;
+        }
+        r[g.coord] += sum * pow[g.alpha];
     }
     Vector3::new(r[0], r[1], r[2])
 }
