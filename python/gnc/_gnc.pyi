@@ -480,6 +480,18 @@ def env_itrf_to_geodetic(r_itrf_m: _Arr) -> Tuple[float, float, float]:
     everywhere (centre of the Earth to beyond GEO)."""
     ...
 # --- env: gravity ---
+def env_gravity_acceleration_itrf(
+    r_itrf_m: _Arr,
+    degree: int = 8,
+    order: Optional[int] = None,
+    model: Literal["egm96", "jgm3"] = "egm96",
+) -> _F64:
+    """Earth gravity (m/s², ITRF axes), shape (3,): central term + fully normalised EGM96
+    (tide-free) or JGM3 harmonics to degree in [0, 36], order in [0, degree] (default:
+    degree), with the model's GM = 3.986004415e14 m³/s², R = 6378136.3 m. Pole-safe
+    Cunningham recursion. ValueError on a wrong shape, NaN, a position inside the WGS84
+    ellipsoid, a degree/order out of range or an unknown model."""
+    ...
 # --- env: ephemeris ---
 def env_sun_position_gcrf(utc_iso: str) -> _F64:
     """Geometric geocentric Sun position in GCRF (m), shape (3,); truncated VSOP87A, 2.1″

@@ -20,6 +20,9 @@ from ._gnc import env_geodetic_to_itrf as geodetic_to_itrf  # noqa: E402
 from ._gnc import env_gmst as gmst  # noqa: E402
 from ._gnc import env_itrf_to_geodetic as itrf_to_geodetic  # noqa: E402
 # --- gravity ---
+# Spherical-harmonic Earth gravity in ITRF axes (m/s²): embedded EGM96/JGM3 to degree and
+# order 36, pole-safe Cunningham recursion; see sim::env::gravity.
+from ._gnc import env_gravity_acceleration_itrf as gravity_acceleration_itrf  # noqa: E402
 # --- ephemeris ---
 # Geometric geocentric Sun (truncated VSOP87A) and Moon (Meeus ch. 47) positions in GCRF,
 # metres, for UTC ISO-8601 dates in 1900–2100; see sim::env::ephemeris.
