@@ -7,10 +7,12 @@
 use hifitime::Epoch;
 use nalgebra::{Matrix3, Vector3};
 use sim::env::EnvError;
+use sim::env::frames::EarthOrientation;
 use sim::env::geomag::{
-    IGRF_REFERENCE_RADIUS_M, igrf14_coefficients, igrf14_itrf_t, igrf14_itrf_to_degree_t,
-    igrf14_ned_nt,
+    IGRF_REFERENCE_RADIUS_M, igrf14_coefficients, igrf14_gcrf_t, igrf14_itrf_t,
+    igrf14_itrf_to_degree_t, igrf14_ned_nt,
 };
+use sim::env::magnetic_dipole::gmst_rad;
 
 const REFERENCE: &str = include_str!(concat!(
     env!("CARGO_MANIFEST_DIR"),
@@ -291,4 +293,80 @@ fn bad_input_is_an_error_naming_the_argument() {
             "max_degree"
         );
     }
+}
+
+/// GCRF axes: near J2000.0 the GCRF → ITRF rotation is the sidereal rotation about z up
+/// to bias + nutation (≲ 20″ ≈ 1e-4 rad). With the IAU 1982 GMST of the foundation's
+/// dipole model (independent of `env::frames`), `R₃(−θ) B_itrf(R₃(θ) r)` must agree with
+/// `igrf14_gcrf_t` to ≲ 1e-4 rad of rotation plus the field change over the ≲ 1 km
+/// position offset (measured 1.4e-5 – 7e-5 of |B|; bound 3e-4).
+#[test]
+fn gcrf_field_is_the_itrf_field_rotated_by_the_earth() {
+    let epoch = Epoch::from_gregorian_utc(2000, 1, 1, 12, 0, 0, 0);
+    let theta = gmst_rad(946_728_000.0); // the same instant as Unix seconds
+    let r3 = |a: f64| {
+        let (s, c) = a.sin_cos();
+        Matrix3::new(c, s, 0.0, -s, c, 0.0, 0.0, 0.0, 1.0)
+    };
+    let eop = EarthOrientation::default();
+    for r in [
+        Vector3::new(7.0e6, 0.0, 0.0),
+        Vector3::new(1.0e6, 4.0e6, -5.5e6),
+        Vector3::new(0.0, 0.0, 6.9e6),
+    ] {
+        let got = igrf14_gcrf_t(epoch, &r, &eop).unwrap();
+        let want = r3(-theta) * igrf14_itrf_t(epoch, &(r3(theta) * r)).unwrap();
+        println!(
+            "GCRF vs GMST-only rotation at {r:?}: |Δb|/|b| = {:.1e}",
+            (got - want).norm() / want.norm()
+        );
+        assert!(
+            (got - want).norm() < 3e-4 * want.norm(),
+            "{r:?}: {got:?} vs {want:?}"
+        );
+        assert!((got.norm() - want.norm()).abs() < 3e-4 * want.norm());
+    }
+    let err = igrf14_gcrf_t(epoch, &Vector3::new(f64::NAN, 0.0, 7e6), &eop).unwrap_err();
+    assert!(
+        matches!(
+            err,
+            EnvError::NotFinite {
+                argument: "r_gcrf_m",
+                ..
+            }
+        ),
+        "{err}"
+    );
+    let err = igrf14_gcrf_t(epoch, &Vector3::new(1e6, 0.0, 0.0), &eop).unwrap_err();
+    assert!(matches!(err, EnvError::BelowSurface { .. }), "{err}");
+}
+
+/// This thread's CPU time (ns) from Linux `/proc/thread-self/schedstat` (first field), so
+/// the figure does not depend on how many other processes share the cores.
+fn thread_cpu_ns() -> Option<u64> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    s.split_whitespace().next()?.parse().ok()
+}
+
+/// CPU time of one degree-13 evaluation (a measurement, not a check; run in release:
+/// `cargo test --release -p sim --test env_geomag -- --ignored --nocapture cpu_time`).
+#[test]
+#[ignore]
+fn cpu_time_per_evaluation() {
+    let epoch = utc(2015, 1, 22);
+    let r = Vector3::new(3.1e6, -4.2e6, 4.6e6);
+    let n = 400_000u32;
+    let Some(t0) = thread_cpu_ns() else { return };
+    let mut acc = 0.0;
+    for i in 0..n {
+        let dr = Vector3::new(f64::from(i % 7), 0.0, 0.0);
+        acc += igrf14_itrf_t(std::hint::black_box(epoch), &(r + dr))
+            .unwrap()
+            .x;
+    }
+    let t1 = thread_cpu_ns().unwrap();
+    println!(
+        "igrf14_itrf_t: {:.0} ns CPU per evaluation ({acc:e})",
+        (t1 - t0) as f64 / f64::from(n)
+    );
 }

@@ -55,7 +55,51 @@ static CONSTANTS: LazyLock<Constants> = LazyLock::new(|| {
     Constants { k, s }
 });
 
-/// `P_n^m`, `dP_n^m/dθ` and `P_n^m / sin θ` (Schmidt semi-normalised) at one colatitude.
+/// Calls `f(n, m, P_n^m, dP_n^m/dθ, P_n^m / sin θ)` (Schmidt semi-normalised; the last is
+/// 0 for `m = 0`) for every `1 ≤ n ≤ n_max` (clamped to 13), `0 ≤ m ≤ n`, order by order
+/// (`m` outer, `n` inner), from `cos θ`, `sin θ ≥ 0` of the colatitude θ. Only the two
+/// previous degrees are kept, so the synthesis needs no tables.
+#[inline]
+pub fn for_each_schmidt(
+    cos_theta: f64,
+    sin_theta: f64,
+    n_max: usize,
+    mut f: impl FnMut(usize, usize, f64, f64, f64),
+) {
+    let n_max = n_max.min(MAX_DEGREE);
+    let c = &*CONSTANTS;
+    let (ct, st) = (cos_theta, sin_theta);
+    // Diagonal P^{m,m}, dP^{m,m}, Q^{m,m} (Gauss normalisation), starting at m = 0.
+    let (mut pd, mut dpd, mut qd) = (1.0, 0.0, 0.0);
+    for m in 0..=n_max {
+        if m == 1 {
+            (pd, dpd, qd) = (st, ct, 1.0);
+        } else if m > 1 {
+            (pd, dpd, qd) = (st * pd, st * dpd + ct * pd, st * qd);
+        }
+        // Column n = m, m+1, …: (p1, dp1, q1) at n − 1, (p2, dp2, q2) at n − 2.
+        let (mut p1, mut dp1, mut q1) = (pd, dpd, qd);
+        let (mut p2, mut dp2, mut q2) = (0.0, 0.0, 0.0);
+        if m >= 1 {
+            let s = c.s[tri(m, m)];
+            f(m, m, s * pd, s * dpd, s * qd);
+        }
+        for n in (m + 1)..=n_max {
+            let i = tri(n, m);
+            let k = c.k[i];
+            let p = ct * p1 - k * p2;
+            let dp = ct * dp1 - st * p1 - k * dp2;
+            let q = ct * q1 - k * q2;
+            let s = c.s[i];
+            f(n, m, s * p, s * dp, s * q);
+            (p2, dp2, q2) = (p1, dp1, q1);
+            (p1, dp1, q1) = (p, dp, q);
+        }
+    }
+}
+
+/// `P_n^m`, `dP_n^m/dθ` and `P_n^m / sin θ` (Schmidt semi-normalised) at one colatitude,
+/// as tables (from [`for_each_schmidt`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SchmidtLegendre {
     /// `P_n^m(cos θ)` at [`tri`]`(n, m)`.
@@ -70,42 +114,17 @@ impl SchmidtLegendre {
     /// The functions to degree `n_max ≤ MAX_DEGREE` (higher entries are 0) from
     /// `cos θ`, `sin θ ≥ 0` of the colatitude θ.
     pub fn new(cos_theta: f64, sin_theta: f64, n_max: usize) -> Self {
-        let n_max = n_max.min(MAX_DEGREE);
-        let c = &*CONSTANTS;
-        let (ct, st) = (cos_theta, sin_theta);
-        let mut p = [0.0; N_TRI];
-        let mut dp = [0.0; N_TRI];
-        let mut q = [0.0; N_TRI];
-        p[0] = 1.0;
-        for n in 1..=n_max {
-            // Diagonal term.
-            let (d, dd) = (tri(n, n), tri(n - 1, n - 1));
-            p[d] = st * p[dd];
-            dp[d] = st * dp[dd] + ct * p[dd];
-            q[d] = if n == 1 { 1.0 } else { st * q[dd] };
-            // Sub-diagonal terms (P^{n−2,m} absent for m = n − 1, where K^{n,m} = 0 too).
-            for m in 0..n {
-                let (i, i1) = (tri(n, m), tri(n - 1, m));
-                let (p2, dp2, q2) = if m + 2 <= n {
-                    let i2 = tri(n - 2, m);
-                    (p[i2], dp[i2], q[i2])
-                } else {
-                    (0.0, 0.0, 0.0)
-                };
-                let k = c.k[i];
-                p[i] = ct * p[i1] - k * p2;
-                dp[i] = ct * dp[i1] - st * p[i1] - k * dp2;
-                if m > 0 {
-                    q[i] = ct * q[i1] - k * q2;
-                }
-            }
-        }
-        for i in 1..tri(n_max + 1, 0) {
-            p[i] *= c.s[i];
-            dp[i] *= c.s[i];
-            q[i] *= c.s[i];
-        }
-        Self { p, dp, q }
+        let mut out = Self {
+            p: [0.0; N_TRI],
+            dp: [0.0; N_TRI],
+            q: [0.0; N_TRI],
+        };
+        out.p[0] = 1.0;
+        for_each_schmidt(cos_theta, sin_theta, n_max, |n, m, p, dp, q| {
+            let i = tri(n, m);
+            (out.p[i], out.dp[i], out.q[i]) = (p, dp, q);
+        });
+        out
     }
 }
 

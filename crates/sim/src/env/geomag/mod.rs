@@ -12,25 +12,28 @@
 //! - [`legendre`]: Schmidt semi-normalised `P_n^m`, `dP_n^m/dθ`, pole-safe `P_n^m/sin θ`.
 //! - [`spherical`]: `B = −∇V` in geocentric spherical and Earth-fixed Cartesian axes.
 //! - [`geodetic`]: WGS84 geodetic ↔ geocentric position and field rotation to NED.
+//! - [`inertial`]: the field in GCRF axes.
 //!
 //! Public entry points: [`igrf14_ned_nt`] (geodetic NED, nT), [`igrf14_itrf_t`]
-//! (Earth-fixed Cartesian, T) and [`igrf14_itrf_to_degree_t`].
+//! (Earth-fixed Cartesian, T), [`igrf14_itrf_to_degree_t`] and [`igrf14_gcrf_t`] (GCRF, T).
 //!
 //! **Inertial and body axes.** IGRF is an Earth-fixed field; for a position in GCRF,
 //! `M = frames::gcrf_to_itrf(epoch, &eop)` (`r_itrf = M r_gcrf`), then
 //! `b_gcrf = Mᵀ igrf14_itrf_t(epoch, &(M r_gcrf))`, and in body axes `b_body = C_bi b_gcrf`
-//! with the attitude `C_bi` (inertial → body).
+//! with the attitude `C_bi` (inertial → body); [`igrf14_gcrf_t`] does the first two steps.
 //!
 //! Validation (tests in `crates/sim/tests/env_geomag.rs`): against `ppigrf` 2.1
 //! (IGRF-14) at the ground, 600 km and GEO, and by the properties `∇·B = 0`,
 //! `∇×B = 0`, and the degree-1 dipole closed form.
 pub mod coefficients;
 pub mod geodetic;
+pub mod inertial;
 pub mod legendre;
 pub mod shc;
 pub mod spherical;
 
 pub use coefficients::{GaussCoefficients, IGRF14_VALIDITY, igrf14_coefficients};
+pub use inertial::igrf14_gcrf_t;
 pub use legendre::MAX_DEGREE;
 pub use spherical::IGRF_REFERENCE_RADIUS_M;
 

@@ -12,7 +12,7 @@
 //! from its own recursion ([`SchmidtLegendre::q`]), so the sum is finite at the poles,
 //! where the Cartesian vector is the limit along the meridian φ.
 use super::coefficients::GaussCoefficients;
-use super::legendre::{MAX_DEGREE, SchmidtLegendre, tri};
+use super::legendre::{MAX_DEGREE, for_each_schmidt, tri};
 use nalgebra::Vector3;
 
 /// IGRF reference radius `a` (m), the "mean Earth radius" of the Gauss coefficients.
@@ -71,34 +71,28 @@ pub fn field_spherical_nt(
     max_degree: usize,
 ) -> [f64; 3] {
     let n_max = max_degree.min(MAX_DEGREE);
-    let leg = SchmidtLegendre::new(point.cos_colat, point.sin_colat, n_max);
-    // cos mφ, sin mφ by the angle-addition recurrence.
+    // cos mφ, sin mφ by the angle-addition recurrence; (a/r)^{n+2}.
     let mut cos_m = [0.0; MAX_DEGREE + 1];
     let mut sin_m = [0.0; MAX_DEGREE + 1];
+    let mut pow = [0.0; MAX_DEGREE + 1];
     cos_m[0] = 1.0;
+    let ratio = IGRF_REFERENCE_RADIUS_M / point.r_m;
+    pow[0] = ratio * ratio;
     for m in 1..=n_max {
         cos_m[m] = cos_m[m - 1] * point.cos_lon - sin_m[m - 1] * point.sin_lon;
         sin_m[m] = sin_m[m - 1] * point.cos_lon + cos_m[m - 1] * point.sin_lon;
+        pow[m] = pow[m - 1] * ratio;
     }
-    let ratio = IGRF_REFERENCE_RADIUS_M / point.r_m;
-    let mut pow = ratio * ratio; // (a/r)^{n+2} after the first multiplication
     let (mut b_r, mut b_t, mut b_p) = (0.0, 0.0, 0.0);
-    for n in 1..=n_max {
-        pow *= ratio;
-        let (mut sr, mut st, mut sp) = (0.0, 0.0, 0.0);
-        for m in 0..=n {
-            let k = tri(n, m);
-            let (g, h) = (coeffs.g_nt[k], coeffs.h_nt[k]);
-            let gc = g * cos_m[m] + h * sin_m[m];
-            let gs = h * cos_m[m] - g * sin_m[m];
-            sr += gc * leg.p[k];
-            st += gc * leg.dp[k];
-            sp += m as f64 * gs * leg.q[k];
-        }
-        b_r += pow * (n as f64 + 1.0) * sr;
-        b_t -= pow * st;
-        b_p -= pow * sp;
-    }
+    for_each_schmidt(point.cos_colat, point.sin_colat, n_max, |n, m, p, dp, q| {
+        let k = tri(n, m);
+        let (g, h) = (coeffs.g_nt[k], coeffs.h_nt[k]);
+        let gc = (g * cos_m[m] + h * sin_m[m]) * pow[n];
+        let gs = (h * cos_m[m] - g * sin_m[m]) * pow[n];
+        b_r += (n as f64 + 1.0) * gc * p;
+        b_t -= gc * dp;
+        b_p -= m as f64 * gs * q;
+    });
     [b_r, b_t, b_p]
 }
 
