@@ -3,9 +3,9 @@
 //! (`tools/reference/orbit_satkit_bench.py` times satkit on the same orbit).
 //!
 //! "Same accuracy": satkit at its default 1e-8 tolerances is 137 m off its own 1e-13 run
-//! after 10 days (same force switches); the bench runs DOP853 at `rtol = 1e-10`,
-//! `atol = 1e-4`, whose 10-day error against our `rtol = 1e-13` run is printed once before
-//! timing (and must be at least as small).
+//! after 10 days (same force switches); the bench runs DOP853 at `rtol = 1e-9`,
+//! `atol = 1e-3`, whose 10-day error against our `rtol = 1e-13` run is printed once before
+//! timing (and must be at least as small; `rtol = 1e-10` is printed too).
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::Vector3;
 use sim::env::frames::parse_utc;
@@ -57,15 +57,17 @@ fn run(opts: &ForceOptions) -> ([f64; 6], u64) {
 }
 
 fn bench(c: &mut Criterion) {
-    let bench_opts = options(1e-10, 1e-4);
+    let bench_opts = options(1e-9, 1e-3);
     let (tight, _) = run(&options(1e-13, 1e-7));
-    let (y, evals) = run(&bench_opts);
-    let err =
-        ((y[0] - tight[0]).powi(2) + (y[1] - tight[1]).powi(2) + (y[2] - tight[2]).powi(2)).sqrt();
-    println!(
-        "orbit 10-day SSO (rtol 1e-10): {evals} evaluations, |Δr| vs rtol 1e-13 = {err:.3} m \
-         (satkit 1e-8: 137 m)"
-    );
+    for (rtol, atol) in [(1e-9, 1e-3), (1e-10, 1e-4)] {
+        let (y, evals) = run(&options(rtol, atol));
+        let d2 = (0..3).map(|i| (y[i] - tight[i]).powi(2)).sum::<f64>();
+        println!(
+            "orbit 10-day SSO (rtol {rtol:e}): {evals} evaluations, |dr| vs rtol 1e-13 = {:.3} m \
+             (satkit 1e-8: 137 m)",
+            d2.sqrt()
+        );
+    }
     let mut g = c.benchmark_group("orbit");
     g.sample_size(10);
     g.bench_function("sso_10_days_8x8_sun_moon_drag_srp", |b| {

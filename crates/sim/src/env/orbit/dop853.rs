@@ -647,6 +647,25 @@ impl<const N: usize> Dop853<N> {
         }
     }
 
+    /// Restarts from `(t, y)` (a rollback to an earlier state or a jump), keeping the
+    /// step-size guess: `f(t, y)` is re-evaluated.
+    pub fn reset_to<E, F>(
+        &mut self,
+        f: &mut F,
+        t: f64,
+        y: [f64; N],
+    ) -> Result<(), IntegrationError<E>>
+    where
+        F: FnMut(f64, &[f64; N]) -> Result<[f64; N], E>,
+    {
+        self.f_now = f(t, &y).map_err(IntegrationError::Model)?;
+        self.stats.evaluations += 1;
+        self.t = t;
+        self.y = y;
+        self.reject = false;
+        Ok(())
+    }
+
     /// The 7th-order interpolant over the last accepted step (3 more evaluations, stages
     /// 14–16 of Hairer's dense output). Call it at most once per step.
     pub fn dense<E, F>(&mut self, f: &mut F) -> Result<DenseStep<N>, IntegrationError<E>>

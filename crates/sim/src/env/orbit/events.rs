@@ -152,8 +152,21 @@ impl EventFunction {
         kind: EventKind,
         bracket: (f64, f64, f64, f64),
     ) -> Crossing {
-        let (mut a, mut ga, mut b, mut gb) = bracket;
         let g = &mut self.g;
+        let t_root = find_root(|t| g(t, &dense.eval(t)), bracket);
+        Crossing {
+            kind,
+            t_s: t_root,
+            state: dense.eval(t_root),
+        }
+    }
+}
+
+/// The zero of `g` in `[a, b]` with `g(a) = ga`, `g(b) = gb` of opposite signs, by the
+/// Illinois method, to [`EVENT_TIME_TOL_S`].
+pub fn find_root(mut g: impl FnMut(f64) -> f64, bracket: (f64, f64, f64, f64)) -> f64 {
+    {
+        let (mut a, mut ga, mut b, mut gb) = bracket;
         let mut side = 0i8;
         let mut t = b;
         for _ in 0..200 {
@@ -164,7 +177,7 @@ impl EventFunction {
             if !(t > a && t < b) {
                 t = 0.5 * (a + b);
             }
-            let gt = g(t, &dense.eval(t));
+            let gt = g(t);
             if gt == 0.0 {
                 a = t;
                 b = t;
@@ -187,12 +200,7 @@ impl EventFunction {
             }
         }
         let _ = t;
-        let t_root = 0.5 * (a + b);
-        Crossing {
-            kind,
-            t_s: t_root,
-            state: dense.eval(t_root),
-        }
+        0.5 * (a + b)
     }
 }
 

@@ -193,9 +193,14 @@ impl ForceModel {
         }
     }
 
-    /// Whether any force other than gravity is on.
+    /// Whether drag is on.
     pub fn has_drag(&self) -> bool {
         self.drag.is_some()
+    }
+
+    /// Whether SRP (with its shadow edges) is on.
+    pub fn has_srp(&self) -> bool {
+        self.srp.is_some()
     }
 
     /// The epoch `t_s` after [`ForceModel::epoch`].

@@ -22,7 +22,7 @@ pub mod scenario;
 
 pub use dop853::{DenseStep, Dop853, Dop853Options, Dop853Stats, IntegrationError};
 pub use elements::{KeplerianElements, MeanElements, j2_raan_rate_rad_s};
-pub use events::{Crossing, EVENT_TIME_TOL_S, EventFunction, EventKind};
+pub use events::{Crossing, EVENT_TIME_TOL_S, EventFunction, EventKind, find_root};
 pub use force_model::{Accelerations, ERA_RATE_RAD_S, FRAME_REFRESH_S, ForceModel};
 pub use options::{
     AtmosphereModel, ConstantsOverride, DragOptions, ForceOptions, GravityField, SrpOptions,

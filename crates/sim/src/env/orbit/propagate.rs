@@ -4,15 +4,21 @@
 //! Output times are `t_k = k · step` for `k = 0, 1, …` while `t_k ≤ duration` (to 1 ns), and
 //! `duration` itself as the last row when it is not a multiple of the step. Rows inside a
 //! step come from the 7th-order interpolant, rows on a step end from the step itself.
+//!
+//! With SRP on, the shadow edges (entry into and exit from the penumbra and the umbra, where
+//! the SRP acceleration has kinks) end integrator steps exactly: a step that straddles one
+//! is rolled back and redone up to the located edge. Without this the 8th-order formula
+//! integrates the ≈ 8 s penumbra ramp with an error the step control does not see (10-day
+//! SSO at rtol 1e-10: 3.8 km off the rtol 1e-13 run; with the edges: see the bench).
 use super::dop853::{DenseStep, Dop853, Dop853Options, Dop853Stats, IntegrationError};
 use super::elements::MeanElements;
-use super::events::{Crossing, EventFunction};
+use super::events::{Crossing, EventFunction, find_root};
 use super::force_model::ForceModel;
 use super::options::ForceOptions;
 use crate::env::ephemeris::sun_position_gcrf_m;
 use crate::env::error::{EnvError, require_finite, require_in_range};
 use crate::env::frames::precession_nutation_matrix;
-use crate::env::surface::shadow_function;
+use crate::env::surface::{shadow_function, umbra_function};
 use hifitime::{Duration, Epoch};
 use nalgebra::{Matrix3, Vector3};
 
@@ -99,13 +105,56 @@ pub fn propagate_with(
     if duration_s == 0.0 {
         return Ok((crossings, Dop853Stats::default()));
     }
+    let epoch = model.epoch();
+    let edges = model.has_srp();
     let mut f = |t: f64, y: &[f64; 6]| model.derivative(t, y);
     let mut ig = Dop853::new(&mut f, 0.0, y0, duration_s, integrator)?;
     let mut next = 1;
+    // Shadow edges (penumbra and umbra boundaries: kinks of the SRP acceleration) end a
+    // step exactly, so the 8th-order formula never straddles one.
+    let mut edge_sign = shadow_edges(epoch, 0.0, &y0).map(f64::signum);
+    let mut seg_end = duration_s;
+    let mut landing: Option<usize> = None;
     while ig.t() < duration_s {
-        ig.step(&mut f, duration_s)?;
+        let (t0, y0) = (ig.t(), *ig.y());
+        ig.step(&mut f, seg_end)?;
         let (t1, y1) = (ig.t(), *ig.y());
         let mut dense: Option<DenseStep<6>> = None;
+        if edges {
+            let g1 = shadow_edges(epoch, t1, &y1);
+            if let Some(i) = landing.take().filter(|_| t1 == seg_end) {
+                // Landed on the edge: from here on the function has the other sign.
+                for (k, s) in edge_sign.iter_mut().enumerate() {
+                    *s = if k == i { -*s } else { g1[k].signum() };
+                }
+                seg_end = duration_s;
+            } else {
+                let crossed: Vec<usize> = (0..2)
+                    .filter(|&k| g1[k].signum() != edge_sign[k] && g1[k] != 0.0)
+                    .collect();
+                if !crossed.is_empty() {
+                    let d = *dense.insert(ig.dense(&mut f)?);
+                    let mut best: Option<(f64, usize)> = None;
+                    for &k in &crossed {
+                        let gk = |t: f64| shadow_edges(epoch, t, &d.eval(t))[k];
+                        let tc = find_root(gk, (t0, gk(t0), t1, g1[k]));
+                        if best.is_none_or(|(tb, _)| tc < tb) {
+                            best = Some((tc, k));
+                        }
+                    }
+                    if let Some((tc, k)) = best.filter(|(tc, _)| tc - t0 > 1e-3) {
+                        // Roll back and integrate up to the edge.
+                        ig.reset_to(&mut f, t0, y0)?;
+                        seg_end = tc;
+                        landing = Some(k);
+                        continue;
+                    }
+                    for &k in &crossed {
+                        edge_sign[k] = g1[k].signum();
+                    }
+                }
+            }
+        }
         for ev in events.iter_mut() {
             if let Some((kind, a, ga, b, gb)) = ev.check(t1, &y1) {
                 let d = match dense {
@@ -182,6 +231,14 @@ pub fn propagate_options(
         &mut [],
         opts.integrator,
     )
+}
+
+/// The two shadow edge functions at `(t, y)`: penumbra (`shadow_function`) and umbra
+/// (`umbra_function`) boundaries.
+fn shadow_edges(epoch: Epoch, t: f64, y: &[f64; 6]) -> [f64; 2] {
+    let r = Vector3::new(y[0], y[1], y[2]);
+    let sun = sun_position_gcrf_m(epoch + Duration::from_seconds(t));
+    [shadow_function(&r, &sun), umbra_function(&r, &sun)]
 }
 
 /// Eclipse entry/exit on the surface engineer's conical shadow function, with the Sun at
