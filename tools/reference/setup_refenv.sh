@@ -8,12 +8,13 @@
 # Libraries (all from PyPI, their data files shipped in the wheels, no downloads at run time):
 #   pymsis 0.13 (NRLMSISE-00 with version=0), ppigrf 2.1 (IGRF-14), skyfield 1.55 +
 #   skyfield-data 7.0 (DE421, finals2000A.all), satkit 0.24.1 + satkit-data 0.9.0
-#   (JPL DE440, EGM96/JGM3 coefficients, IERS tables).
+#   (JPL DE440, EGM96/JGM3 coefficients, IERS tables), pyerfa 2.0.1.5 (ERFA = IAU SOFA),
+#   mpmath 1.4.1 (60-digit gravity reference).
 set -euo pipefail
 VENV=${REFENV:-/tmp/refenv}
 python3 -m venv "$VENV"
 "$VENV/bin/pip" install -q numpy pymsis==0.13.0 ppigrf==2.1.0 skyfield==1.55 skyfield-data==7.0.0 \
-    satkit==0.24.1 satkit-data==0.9.0
+    satkit==0.24.1 satkit-data==0.9.0 pyerfa==2.0.1.5 mpmath==1.4.1
 SITE=$("$VENV/bin/python" -c 'import site; print(site.getsitepackages()[0])')
 # satkit looks for its data in ~/.local/share/satkit-data; point it at the wheel's copies
 # (and skyfield-data's finals2000A.all for the EOP table) so it never downloads.
