@@ -369,4 +369,24 @@ fn cpu_time_per_evaluation() {
         "igrf14_itrf_t: {:.0} ns CPU per evaluation ({acc:e})",
         (t1 - t0) as f64 / f64::from(n)
     );
+    // Parts: the time interpolation alone, the synthesis alone.
+    use sim::env::geomag::igrf14_interval;
+    use sim::env::geomag::spherical::{SphericalPoint, field_cartesian_nt};
+    let t0 = thread_cpu_ns().unwrap();
+    let mut ok = 0u32;
+    for _ in 0..n {
+        ok += u32::from(std::hint::black_box(igrf14_interval(std::hint::black_box(epoch))).is_ok());
+    }
+    let t1 = thread_cpu_ns().unwrap();
+    let c = igrf14_interval(epoch).unwrap();
+    for i in 0..n {
+        let p = SphericalPoint::from_cartesian(&(r + Vector3::new(f64::from(i % 7), 0.0, 0.0)));
+        acc += field_cartesian_nt(std::hint::black_box(&c), &p, 13).x;
+    }
+    let t2 = thread_cpu_ns().unwrap();
+    println!(
+        "  of which time interpolation {:.0} ns, synthesis {:.0} ns ({ok} {acc:e})",
+        (t1 - t0) as f64 / f64::from(n),
+        (t2 - t1) as f64 / f64::from(n)
+    );
 }

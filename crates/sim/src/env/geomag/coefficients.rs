@@ -32,6 +32,15 @@ pub const IGRF14_VALIDITY: &str =
 struct Igrf14 {
     table: ShcTable,
     epochs_tai_s: Vec<f64>,
+    /// Per interval `i`: `g_{i+1} − g_i`, `h_{i+1} − h_i` (nT).
+    dg_nt: Vec<[f64; N_TRI]>,
+    dh_nt: Vec<[f64; N_TRI]>,
+}
+
+fn differences(c: &[[f64; N_TRI]]) -> Vec<[f64; N_TRI]> {
+    c.windows(2)
+        .map(|w| std::array::from_fn(|k| w[1][k] - w[0][k]))
+        .collect()
 }
 
 fn load() -> Result<Igrf14, EnvError> {
@@ -46,9 +55,12 @@ fn load() -> Result<Igrf14, EnvError> {
         }
         epochs_tai_s.push(Epoch::from_gregorian_utc_at_midnight(y as i32, 1, 1).to_tai_seconds());
     }
+    let (dg_nt, dh_nt) = (differences(&table.g_nt), differences(&table.h_nt));
     Ok(Igrf14 {
         table,
         epochs_tai_s,
+        dg_nt,
+        dh_nt,
     })
 }
 
@@ -61,6 +73,54 @@ pub struct GaussCoefficients {
     pub g_nt: [f64; N_TRI],
     /// `h_n^m` at [`tri`]`(n, m)` (nT); 0 for `m = 0`.
     pub h_nt: [f64; N_TRI],
+}
+
+/// Gauss coefficients by triangular index (nT), for the synthesis.
+pub trait Coefficients {
+    /// `(g_n^m, h_n^m)` at [`tri`]`(n, m)`.
+    fn gh(&self, k: usize) -> (f64, f64);
+}
+
+impl Coefficients for GaussCoefficients {
+    #[inline]
+    fn gh(&self, k: usize) -> (f64, f64) {
+        (self.g_nt[k], self.h_nt[k])
+    }
+}
+
+/// The coefficients at one epoch as `c_i + w (c_{i+1} − c_i)`, evaluated term by term
+/// (no table is built: the fast path of the synthesis).
+#[derive(Debug, Clone, Copy)]
+pub struct CoefficientInterval {
+    g0: &'static [f64; N_TRI],
+    dg: &'static [f64; N_TRI],
+    h0: &'static [f64; N_TRI],
+    dh: &'static [f64; N_TRI],
+    w: f64,
+}
+
+impl Coefficients for CoefficientInterval {
+    #[inline]
+    fn gh(&self, k: usize) -> (f64, f64) {
+        (
+            self.g0[k] + self.w * self.dg[k],
+            self.h0[k] + self.w * self.dh[k],
+        )
+    }
+}
+
+impl CoefficientInterval {
+    /// The full table at this epoch.
+    pub fn coefficients(&self) -> GaussCoefficients {
+        let mut c = GaussCoefficients {
+            g_nt: [0.0; N_TRI],
+            h_nt: [0.0; N_TRI],
+        };
+        for k in 0..N_TRI {
+            (c.g_nt[k], c.h_nt[k]) = self.gh(k);
+        }
+        c
+    }
 }
 
 impl GaussCoefficients {
@@ -94,7 +154,13 @@ fn decimal_year(model: &Igrf14, t: f64) -> f64 {
 
 /// The IGRF-14 coefficients at `epoch` (see the module documentation).
 pub fn igrf14_coefficients(epoch: Epoch) -> Result<GaussCoefficients, EnvError> {
-    let model = IGRF14.as_ref().map_err(Clone::clone)?;
+    Ok(igrf14_interval(epoch)?.coefficients())
+}
+
+/// The interpolation interval and weight of `epoch` (the same errors as
+/// [`igrf14_coefficients`]).
+pub fn igrf14_interval(epoch: Epoch) -> Result<CoefficientInterval, EnvError> {
+    let model: &'static Igrf14 = IGRF14.as_ref().map_err(Clone::clone)?;
     let e = &model.epochs_tai_s;
     let t = epoch.to_tai_seconds();
     let last = e.len() - 1;
@@ -107,18 +173,12 @@ pub fn igrf14_coefficients(epoch: Epoch) -> Result<GaussCoefficients, EnvError> 
     }
     // Interval i with e[i] ≤ t ≤ e[i+1] (the last one includes 2030.0).
     let i = e[1..last].partition_point(|&ei| ei <= t);
-    let w = (t - e[i]) / (e[i + 1] - e[i]);
-    let tab = &model.table;
-    let lerp = |a: &[f64; N_TRI], b: &[f64; N_TRI]| {
-        let mut out = [0.0; N_TRI];
-        for k in 0..N_TRI {
-            out[k] = a[k] + w * (b[k] - a[k]);
-        }
-        out
-    };
-    Ok(GaussCoefficients {
-        g_nt: lerp(&tab.g_nt[i], &tab.g_nt[i + 1]),
-        h_nt: lerp(&tab.h_nt[i], &tab.h_nt[i + 1]),
+    Ok(CoefficientInterval {
+        g0: &model.table.g_nt[i],
+        dg: &model.dg_nt[i],
+        h0: &model.table.h_nt[i],
+        dh: &model.dh_nt[i],
+        w: (t - e[i]) / (e[i + 1] - e[i]),
     })
 }
 

@@ -32,7 +32,10 @@ pub mod legendre;
 pub mod shc;
 pub mod spherical;
 
-pub use coefficients::{GaussCoefficients, IGRF14_VALIDITY, igrf14_coefficients};
+pub use coefficients::{
+    CoefficientInterval, Coefficients, GaussCoefficients, IGRF14_VALIDITY, igrf14_coefficients,
+    igrf14_interval,
+};
 pub use inertial::igrf14_gcrf_t;
 pub use legendre::MAX_DEGREE;
 pub use spherical::IGRF_REFERENCE_RADIUS_M;
@@ -76,7 +79,7 @@ pub fn igrf14_ned_nt(
     require_finite("lon_rad", lon_rad)?;
     require_finite("alt_m", alt_m)?;
     require_altitude("alt_m", alt_m)?;
-    let coeffs = igrf14_coefficients(epoch)?;
+    let coeffs = igrf14_interval(epoch)?;
     let point = GeodeticPoint::new(lat_rad, lon_rad, alt_m);
     let b = field_spherical_nt(&coeffs, &point.spherical, MAX_DEGREE);
     Ok(point.ned_from_spherical(b))
@@ -108,7 +111,7 @@ pub fn igrf14_itrf_to_degree_t(
         require_finite("r_itrf_m", *x)?;
     }
     require_altitude("r_itrf_m", radial_height_m(r_itrf_m))?;
-    let coeffs = igrf14_coefficients(epoch)?;
+    let coeffs = igrf14_interval(epoch)?;
     let point = SphericalPoint::from_cartesian(r_itrf_m);
     Ok(field_cartesian_nt(&coeffs, &point, max_degree) * 1e-9)
 }

@@ -11,7 +11,7 @@
 //! (θ colatitude, φ east longitude, geocentric; `B_θ` points south). `P_n^m / sin θ` comes
 //! from its own recursion ([`SchmidtLegendre::q`]), so the sum is finite at the poles,
 //! where the Cartesian vector is the limit along the meridian φ.
-use super::coefficients::GaussCoefficients;
+use super::coefficients::Coefficients;
 use super::legendre::{MAX_DEGREE, for_each_schmidt, tri};
 use nalgebra::Vector3;
 
@@ -66,7 +66,7 @@ impl SphericalPoint {
 
 /// `(B_r, B_θ, B_φ)` (nT) of degrees `1..=max_degree` (clamped to 13) at `point`.
 pub fn field_spherical_nt(
-    coeffs: &GaussCoefficients,
+    coeffs: &impl Coefficients,
     point: &SphericalPoint,
     max_degree: usize,
 ) -> [f64; 3] {
@@ -85,8 +85,7 @@ pub fn field_spherical_nt(
     }
     let (mut b_r, mut b_t, mut b_p) = (0.0, 0.0, 0.0);
     for_each_schmidt(point.cos_colat, point.sin_colat, n_max, |n, m, p, dp, q| {
-        let k = tri(n, m);
-        let (g, h) = (coeffs.g_nt[k], coeffs.h_nt[k]);
+        let (g, h) = coeffs.gh(tri(n, m));
         let gc = (g * cos_m[m] + h * sin_m[m]) * pow[n];
         let gs = (h * cos_m[m] - g * sin_m[m]) * pow[n];
         b_r += (n as f64 + 1.0) * gc * p;
@@ -98,7 +97,7 @@ pub fn field_spherical_nt(
 
 /// `B` (nT) of degrees `1..=max_degree` in Earth-fixed Cartesian axes at `point`.
 pub fn field_cartesian_nt(
-    coeffs: &GaussCoefficients,
+    coeffs: &impl Coefficients,
     point: &SphericalPoint,
     max_degree: usize,
 ) -> Vector3<f64> {
