@@ -99,8 +99,14 @@ mod tests {
     fn range_check_names_argument_and_range() {
         let e = require_in_range("alt_m", -2000.0, -1000.0, 1e8, "m").unwrap_err();
         let msg = e.to_string();
-        assert!(msg.contains("alt_m") && msg.contains("-2000") && msg.contains("[-1000, 100000000] m"), "{msg}");
-        assert!(matches!(require_finite("x", f64::NAN), Err(EnvError::NotFinite { .. })));
+        assert!(
+            msg.contains("alt_m") && msg.contains("-2000") && msg.contains("[-1000, 100000000] m"),
+            "{msg}"
+        );
+        assert!(matches!(
+            require_finite("x", f64::NAN),
+            Err(EnvError::NotFinite { .. })
+        ));
         assert_eq!(require_in_range("x", 1.0, 0.0, 2.0, "m"), Ok(1.0));
     }
 }
