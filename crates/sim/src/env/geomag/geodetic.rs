@@ -14,12 +14,8 @@
 use super::spherical::SphericalPoint;
 use nalgebra::Vector3;
 
-/// WGS84 semi-major axis (m).
-pub const WGS84_A_M: f64 = 6_378_137.0;
-/// WGS84 flattening.
-pub const WGS84_F: f64 = 1.0 / 298.257_223_563;
-/// WGS84 first eccentricity squared `e² = f (2 − f)`.
-pub const WGS84_E2: f64 = WGS84_F * (2.0 - WGS84_F);
+/// The WGS84 constants of `env::frames` (one definition of the ellipsoid).
+pub use crate::env::frames::geodetic::{WGS84_A_M, WGS84_E2, WGS84_F};
 
 /// A geodetic point in geocentric spherical form, with the geodetic–geocentric rotation.
 #[derive(Debug, Clone, Copy, PartialEq)]
