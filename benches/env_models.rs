@@ -9,6 +9,8 @@ mod atmosphere;
 mod ephemeris;
 #[path = "env/frames.rs"]
 mod frames;
+#[path = "env/full.rs"]
+mod full;
 #[path = "env/geomag.rs"]
 mod geomag;
 #[path = "env/gravity.rs"]
@@ -23,6 +25,7 @@ fn all(c: &mut Criterion) {
     atmosphere::bench(c);
     surface::bench(c);
     geomag::bench(c);
+    full::bench(c);
 }
 
 criterion_group!(benches, all);

@@ -8,11 +8,13 @@
 //! - [`surface`]: flat-plate drag and solar radiation pressure, conical Earth shadow.
 //! - [`geomag`]: IGRF-14 geomagnetic field.
 //! - [`orbit`]: adaptive high-order orbit propagation with events and elements.
+//! - [`attitude_environment`]: all of the above composed for one attitude-loop instant.
 //!
 //! The foundation's simple models stay for the attitude scenarios: point-mass/J2 gravity
 //! ([`gravity_field`]), the gravity-gradient torque, circular-orbit initialisation and the
 //! IGRF-2015 tilted dipole.
 pub mod atmosphere;
+pub mod attitude_environment;
 pub mod ephemeris;
 pub mod error;
 pub mod frames;
@@ -25,6 +27,7 @@ pub mod magnetic_dipole;
 pub mod orbit;
 pub mod surface;
 
+pub use attitude_environment::{AttitudeEnvironment, EnvironmentSample};
 pub use error::EnvError;
 pub use gravity_field::{Gravity, J2_EGM96, gravity_acceleration};
 pub use gravity_gradient::gravity_gradient_torque;
