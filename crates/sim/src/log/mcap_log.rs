@@ -209,16 +209,7 @@ impl McapLog {
         log_time_ns: u64,
         msg: &T,
     ) -> Result<(), LogError> {
-        let Some(state) = self
-            .channels
-            .get_mut(usize::from(ch.0))
-            .and_then(Option::as_mut)
-        else {
-            return Err(LogError::UnknownChannel {
-                path: self.path.clone(),
-                id: ch.0,
-            });
-        };
+        let state = channel_state(&mut self.channels, &self.path, ch)?;
         let buf = &mut self.batch.bytes;
         let start = begin_entry(buf, ch.0, state.next_sequence, log_time_ns);
         if let Err(source) = serde_json::to_writer(&mut *buf, msg) {
@@ -233,11 +224,7 @@ impl McapLog {
         patch_len(buf, start);
         self.batch.order.push(0);
         state.next_sequence = state.next_sequence.wrapping_add(1);
-        self.messages += 1;
-        if self.batch.is_full() {
-            self.hand_over()?;
-        }
-        Ok(())
+        self.message_queued()
     }
 
     /// Like [`write`](Self::write), but the message is copied and serialized to JSON by the
@@ -250,16 +237,7 @@ impl McapLog {
         log_time_ns: u64,
         msg: &T,
     ) -> Result<(), LogError> {
-        let Some(state) = self
-            .channels
-            .get_mut(usize::from(ch.0))
-            .and_then(Option::as_mut)
-        else {
-            return Err(LogError::UnknownChannel {
-                path: self.path.clone(),
-                id: ch.0,
-            });
-        };
+        let state = channel_state(&mut self.channels, &self.path, ch)?;
         let header = MessageHeader {
             channel_id: ch.0,
             sequence: state.next_sequence,
@@ -271,6 +249,11 @@ impl McapLog {
             return self.write(ch, log_time_ns, msg);
         }
         state.next_sequence = state.next_sequence.wrapping_add(1);
+        self.message_queued()
+    }
+
+    /// Counts a message just queued and hands the batch over when it is full.
+    fn message_queued(&mut self) -> Result<(), LogError> {
         self.messages += 1;
         if self.batch.is_full() {
             self.hand_over()?;
@@ -448,6 +431,21 @@ pub fn json_schema_for_f64_fields(title: &str, fields: &[(&str, FieldKind)]) -> 
         "properties": properties,
         "required": required,
     })
+}
+
+/// The open channel `ch`, or [`LogError::UnknownChannel`].
+fn channel_state<'a>(
+    channels: &'a mut [Option<ChannelState>],
+    path: &Path,
+    ch: ChannelId,
+) -> Result<&'a mut ChannelState, LogError> {
+    channels
+        .get_mut(usize::from(ch.0))
+        .and_then(Option::as_mut)
+        .ok_or_else(|| LogError::UnknownChannel {
+            path: path.to_path_buf(),
+            id: ch.0,
+        })
 }
 
 #[cfg(test)]
