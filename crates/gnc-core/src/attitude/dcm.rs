@@ -9,13 +9,29 @@ pub fn skew(a: &Vec3) -> Mat3 {
 
 /// `C(Λ)`: maps inertial components to body components for `Λ` = B in I (SPEC §1).
 ///
-/// Written as the SPEC formula `C = I3 − 2[λ×] Q^t`, `Q = I3 λ0 + [λ×]`. For a unit
-/// quaternion this is orthonormal; the input is used as given (normalise it first).
+/// The SPEC formula `C = I3 − 2[λ×] Q^t`, `Q = I3 λ0 + [λ×]`, expanded with
+/// `[λ×]² = λλᵗ − |λ|² I3` into `C = (1 − 2|λ|²) I3 + 2 λλᵗ − 2 λ0 [λ×]`, element by
+/// element (12 products instead of the 27 of the matrix product; the test
+/// `expanded_form_is_the_spec_product` holds it against the product). For a unit quaternion
+/// this is orthonormal; the input is used as given (normalise it first).
+#[inline]
 pub fn dcm_from_quat(q: &Quat) -> Mat3 {
-    let lam = q.imag();
-    let lx = skew(&lam);
-    let q_mat = Mat3::identity() * q.w + lx;
-    Mat3::identity() - (lx * q_mat.transpose()) * 2.0
+    let (w, x, y, z) = (q.w, q.i, q.j, q.k);
+    let (x2, y2, z2) = (2.0 * x, 2.0 * y, 2.0 * z);
+    let (xx, yy, zz) = (x * x2, y * y2, z * z2);
+    let (xy, xz, yz) = (x * y2, x * z2, y * z2);
+    let (wx, wy, wz) = (w * x2, w * y2, w * z2);
+    Mat3::new(
+        1.0 - (yy + zz),
+        xy + wz,
+        xz - wy,
+        xy - wz,
+        1.0 - (xx + zz),
+        yz + wx,
+        xz + wy,
+        yz - wx,
+        1.0 - (xx + yy),
+    )
 }
 
 /// The unit quaternion `Λ` with `C(Λ) = c` (Shepperd's method, branch on the largest
@@ -29,34 +45,38 @@ pub fn quat_from_dcm(c: &Mat3) -> Quat {
     let tr = m11 + m22 + m33;
     let q = if tr >= m11 && tr >= m22 && tr >= m33 {
         let w4 = 2.0 * libm::sqrt(1.0 + tr);
+        let inv = 1.0 / w4;
         Quat::new(
             0.25 * w4,
-            (m23 - m32) / w4,
-            (m31 - m13) / w4,
-            (m12 - m21) / w4,
+            (m23 - m32) * inv,
+            (m31 - m13) * inv,
+            (m12 - m21) * inv,
         )
     } else if m11 >= m22 && m11 >= m33 {
         let x4 = 2.0 * libm::sqrt(1.0 + 2.0 * m11 - tr);
+        let inv = 1.0 / x4;
         Quat::new(
-            (m23 - m32) / x4,
+            (m23 - m32) * inv,
             0.25 * x4,
-            (m12 + m21) / x4,
-            (m13 + m31) / x4,
+            (m12 + m21) * inv,
+            (m13 + m31) * inv,
         )
     } else if m22 >= m33 {
         let y4 = 2.0 * libm::sqrt(1.0 + 2.0 * m22 - tr);
+        let inv = 1.0 / y4;
         Quat::new(
-            (m31 - m13) / y4,
-            (m12 + m21) / y4,
+            (m31 - m13) * inv,
+            (m12 + m21) * inv,
             0.25 * y4,
-            (m23 + m32) / y4,
+            (m23 + m32) * inv,
         )
     } else {
         let z4 = 2.0 * libm::sqrt(1.0 + 2.0 * m33 - tr);
+        let inv = 1.0 / z4;
         Quat::new(
-            (m12 - m21) / z4,
-            (m13 + m31) / z4,
-            (m23 + m32) / z4,
+            (m12 - m21) * inv,
+            (m13 + m31) * inv,
+            (m23 + m32) * inv,
             0.25 * z4,
         )
     };
@@ -68,6 +88,24 @@ pub fn quat_from_dcm(c: &Mat3) -> Quat {
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
+
+    #[test]
+    fn expanded_form_is_the_spec_product() {
+        // SPEC §1 as printed: C = I3 − 2[λ×] Qᵗ, Q = I3 λ0 + [λ×], also for a non-unit
+        // quaternion (integrator stages use it before normalisation).
+        let spec = |q: &Quat| {
+            let lx = skew(&q.imag());
+            Mat3::identity() - (lx * (Mat3::identity() * q.w + lx).transpose()) * 2.0
+        };
+        for q in [
+            Quat::new(0.9, 0.2, -0.3, 0.1).normalize(),
+            Quat::new(-0.1, 0.7, 0.5, -0.5).normalize(),
+            Quat::new(1.01, 0.02, -0.03, 0.04),
+            Quat::identity(),
+        ] {
+            assert_relative_eq!(dcm_from_quat(&q), spec(&q), epsilon = 4.0 * f64::EPSILON);
+        }
+    }
 
     #[test]
     fn elementary_rotation_about_z_matches_passive_matrix() {

@@ -26,28 +26,35 @@ pub fn orbital_frame(r_eci_m: &Vec3, v_eci_m_s: &Vec3, a_eci_m_s2: &Vec3) -> Opt
     if !(finite::vec3(r_eci_m) && finite::vec3(v_eci_m_s) && finite::vec3(a_eci_m_s2)) {
         return None;
     }
-    let r = r_eci_m.norm();
+    // Squared norms first: the range checks need no root, and the two roots and the two
+    // reciprocals below are independent (products replace the divisions).
+    let r2 = r_eci_m.norm_squared();
     let h = r_eci_m.cross(v_eci_m_s);
-    let h_norm = h.norm();
-    if r < 1.0 || h_norm <= 1e-9 * r * v_eci_m_s.norm() || h_norm == 0.0 {
+    let h2 = h.norm_squared();
+    // Physical range only (r ≥ 1 m, r ≤ 1e13 m; the norms of huge/tiny finite inputs
+    // overflow or underflow); `h2 > 1e-18 r² v²` (|h| > 1e-9 r v) also rejects h = 0,
+    // r ∥ v and NaN from an overflow.
+    if !((1.0..=1e26).contains(&r2) && h2.is_finite() && h2 > 1e-18 * r2 * v_eci_m_s.norm_squared())
+    {
         return None;
     }
-    // Physical range only (norms of huge/tiny finite inputs overflow or underflow).
-    if !(r.is_finite() && h_norm.is_finite() && r <= 1e13) {
-        return None;
-    }
-    let o1 = r_eci_m / r;
-    let o3 = h / h_norm;
+    let r = r2.sqrt();
+    let h_norm = h2.sqrt();
+    let inv_r = 1.0 / r;
+    let inv_h = 1.0 / h_norm;
+    let o1 = r_eci_m * inv_r;
+    let o3 = h * inv_h;
     let o2 = o3.cross(&o1);
     // C_{O←I} has rows o1, o2, o3.
     let c_orb_eci = Mat3::from_rows(&[o1.transpose(), o2.transpose(), o3.transpose()]);
     let q_orb_eci = super::quat_from_dcm(&c_orb_eci);
     let a3 = a_eci_m_s2.dot(&o3);
-    let r_dot = r_eci_m.dot(v_eci_m_s) / r;
+    let r_dot = r_eci_m.dot(v_eci_m_s) * inv_r;
+    let inv_r2 = inv_r * inv_r;
     let frame = OrbitalFrame {
         q_orb_eci,
-        omega_orb_rad_s: Vec3::new(r * a3 / h_norm, 0.0, h_norm / (r * r)),
-        omega_dot_orb_rad_s2: Vec3::new(0.0, 0.0, -2.0 * h_norm * r_dot / (r * r * r)),
+        omega_orb_rad_s: Vec3::new(r * a3 * inv_h, 0.0, h_norm * inv_r2),
+        omega_dot_orb_rad_s2: Vec3::new(0.0, 0.0, -2.0 * h_norm * r_dot * inv_r2 * inv_r),
     };
     let ok = finite::quat(&frame.q_orb_eci)
         && finite::vec3(&frame.omega_orb_rad_s)

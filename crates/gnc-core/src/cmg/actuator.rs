@@ -5,7 +5,7 @@
 use super::Gimbals;
 use super::command::GimbalRateCommand;
 use super::degraded::DegradedLaw;
-use super::distribution::Distribution;
+use super::distribution::{Distribution, PairState};
 use super::explicit_law::{CmgHealth, ExplicitLaw};
 use super::geometry::Cluster2Spe;
 use crate::fsw::{ActuatorCommand, SensorPacket, TorqueActuator};
@@ -141,7 +141,15 @@ impl TorqueActuator for CmgActuator {
     ) -> ActuatorCommand<Gimbals> {
         let beta = packet.gimbal_angles_rad;
         let m_g = self.cluster.normalised_rate_for_torque(torque_body_nm);
-        let nominal = self.law.solve(&beta, &m_g);
+        // sin/cos of the measured angles once: the law and the expected torque share them.
+        let pairs = beta
+            .iter()
+            .all(|b| b.is_finite())
+            .then(|| PairState::at(&beta));
+        let nominal = match &pairs {
+            Some(p) => self.law.solve_at(p, &m_g),
+            None => self.law.solve(&beta, &m_g),
+        };
         let (v, det_degraded, degraded_flag) = match self.failed {
             None => (nominal.v_rad_s, f64::NAN, false),
             Some(k) => {
@@ -164,7 +172,10 @@ impl TorqueActuator for CmgActuator {
         };
         ActuatorCommand {
             command: u,
-            torque_expected_body_nm: self.cluster.torque_body_nm(&beta, &u),
+            torque_expected_body_nm: match &pairs {
+                Some(p) => self.cluster.torque_body_nm_trig(&p.s, &p.x, &u),
+                None => self.cluster.torque_body_nm(&beta, &u),
+            },
             limited: saturated || law_flag,
         }
     }

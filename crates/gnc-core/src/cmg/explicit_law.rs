@@ -139,10 +139,32 @@ impl ExplicitLaw {
                 invalid_input: true,
             },
         };
-        if !(beta.iter().all(|b| b.is_finite()) && finite::vec3(m_g)) {
+        if !beta.iter().all(|b| b.is_finite()) {
             return bad;
         }
-        let p = PairState::at(beta);
+        self.solve_at(&PairState::at(beta), m_g)
+    }
+
+    /// [`solve`](Self::solve) with the pair quantities of `β` already evaluated (so that a
+    /// caller that also needs `sin β_p`, `cos β_p` evaluates them once). `p` must come from
+    /// [`PairState::at`] of finite angles.
+    pub fn solve_at(&self, p: &PairState, m_g: &Vec3) -> SteeringOutput {
+        let bad = SteeringOutput {
+            v_rad_s: [0.0; 4],
+            health: CmgHealth {
+                det_pair12: 0.0,
+                det_pair34: 0.0,
+                det_system: 0.0,
+                f_rho: 0.0,
+                near_singular_12: false,
+                near_singular_34: false,
+                invalid_input: true,
+            },
+        };
+        if !finite::vec3(m_g) {
+            return bad;
+        }
+        let p = *p;
         let f = self.dist.f(&p);
         let (d12, d34) = self.dist.partials(&p);
         let (qy3, qz3) = (p.q_y * p.q_y * p.q_y, p.q_z * p.q_z * p.q_z);

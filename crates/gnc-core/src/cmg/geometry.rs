@@ -27,10 +27,18 @@ pub fn momentum(beta: &Gimbals) -> Vec3 {
 /// Jacobian `A_h(β) = ∂h/∂β` (3×4, cluster axes).
 pub fn jacobian(beta: &Gimbals) -> Matrix3x4<f64> {
     let [b1, b2, b3, b4] = *beta;
-    let (y1, x1) = libm::sincos(b1);
-    let (y2, x2) = libm::sincos(b2);
-    let (z3, x3) = libm::sincos(b3);
-    let (z4, x4) = libm::sincos(b4);
+    let (s1, c1) = libm::sincos(b1);
+    let (s2, c2) = libm::sincos(b2);
+    let (s3, c3) = libm::sincos(b3);
+    let (s4, c4) = libm::sincos(b4);
+    jacobian_trig(&[s1, s2, s3, s4], &[c1, c2, c3, c4])
+}
+
+/// [`jacobian`] from `sin β_p` and `cos β_p`.
+#[inline]
+pub fn jacobian_trig(sin_beta: &Gimbals, cos_beta: &Gimbals) -> Matrix3x4<f64> {
+    let [y1, y2, z3, z4] = *sin_beta;
+    let [x1, x2, x3, x4] = *cos_beta;
     Matrix3x4::new(-y1, -y2, -z3, -z4, x1, x2, 0.0, 0.0, 0.0, 0.0, -x3, -x4)
 }
 
@@ -81,6 +89,17 @@ impl Cluster2Spe {
     pub fn torque_body_nm(&self, beta: &Gimbals, beta_dot: &Gimbals) -> Vec3 {
         let rate = nalgebra::Vector4::from(*beta_dot);
         -(self.r_body_cluster * (jacobian(beta) * rate)) * self.h_g_nms
+    }
+
+    /// [`torque_body_nm`](Self::torque_body_nm) from `sin β_p`, `cos β_p`.
+    pub fn torque_body_nm_trig(
+        &self,
+        sin_beta: &Gimbals,
+        cos_beta: &Gimbals,
+        beta_dot: &Gimbals,
+    ) -> Vec3 {
+        let rate = nalgebra::Vector4::from(*beta_dot);
+        -(self.r_body_cluster * (jacobian_trig(sin_beta, cos_beta) * rate)) * self.h_g_nms
     }
 
     /// The normalised momentum rate `m^g = −Rᵗ M / h_g` the cluster must make for the

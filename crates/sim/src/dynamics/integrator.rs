@@ -16,6 +16,7 @@ pub fn rk4_step(body: &RigidBody, x: &RigidState, loads: &Loads, h_s: f64) -> Ri
         h_s,
         &mut cache,
     )
+    .0
 }
 
 /// [`rk4_step`] with `(sin β_p, cos β_p)` of `x.beta_rad` given (`trig0`, e.g. shared with
@@ -26,6 +27,12 @@ pub fn rk4_step(body: &RigidBody, x: &RigidState, loads: &Loads, h_s: f64) -> Ri
 /// cosines come from `trig0` by angle addition ([`super::gimbal_trig`]): one set of
 /// `sin_cos` per step instead of four. Otherwise each stage evaluates its own. `cache`
 /// keeps the increments' sin/cos from one step to the next while the held rates are the same.
+///
+/// Returns the new state and, when the stages used angle addition, the sines and cosines
+/// of `β_0 + β̇ h` (the last stage's), which the next step can take as its `trig0`. They
+/// differ from `sin_cos` of the returned `β` by the rounding of the angle additions and of
+/// the RK4 sum (a few ulp a step); a caller that chains them re-evaluates `sin_cos` every
+/// so often (the runner: every [`TRIG_RESYNC_STEPS`] frames).
 pub fn rk4_step_trig(
     body: &RigidBody,
     x: &RigidState,
@@ -33,30 +40,60 @@ pub fn rk4_step_trig(
     loads: &Loads,
     h_s: f64,
     cache: &mut IncrementCache,
-) -> RigidState {
+) -> (RigidState, Option<GimbalTrig>) {
+    // Held rates (no servo lag): constant over the step, evaluated once; the stage trig
+    // comes by angle addition.
     let held = match (&body.cmg, trig0) {
         (Some(cmg), Some(t0)) if cmg.rates_are_held() => {
             let rates = cmg.limited_command(&loads.gimbal_rate_cmd_rad_s);
             let (half, full) = cache.get(&rates, h_s);
-            Some((rotate(t0, half), rotate(t0, full)))
+            Some((rates, rotate(t0, half), rotate(t0, full)))
         }
         _ => None,
     };
-    let (t1, t_half, t_full) = match &held {
-        Some((b, c)) => (trig0, Some(b), Some(c)),
-        None => (trig0.filter(|_| body.cmg.is_some()), None, None),
+    let (t1, t_half, t_full, rates) = match &held {
+        Some((r, b, c)) => (trig0, Some(b), Some(c), Some(r)),
+        None => (trig0.filter(|_| body.cmg.is_some()), None, None, None),
     };
-    let k1 = body.derivative_trig(x, loads, t1);
-    let k2 = body.derivative_trig(&x.add_scaled(&k1, 0.5 * h_s), loads, t_half);
-    let k3 = body.derivative_trig(&x.add_scaled(&k2, 0.5 * h_s), loads, t_half);
-    let k4 = body.derivative_trig(&x.add_scaled(&k3, h_s), loads, t_full);
-    let mut out = x
-        .add_scaled(&k1, h_s / 6.0)
-        .add_scaled(&k2, h_s / 3.0)
-        .add_scaled(&k3, h_s / 3.0)
-        .add_scaled(&k4, h_s / 6.0);
+    let k1 = body.derivative_rates(x, loads, t1, rates);
+    let k2 = body.derivative_rates(&x.add_scaled(&k1, 0.5 * h_s), loads, t_half, rates);
+    let k3 = body.derivative_rates(&x.add_scaled(&k2, 0.5 * h_s), loads, t_half, rates);
+    let k4 = body.derivative_rates(&x.add_scaled(&k3, h_s), loads, t_full, rates);
+    let mut out = x.rk4_update([&k1, &k2, &k3, &k4], h_s);
     out.q_body_eci = quat_normalize(&out.q_body_eci).unwrap_or(x.q_body_eci);
-    out
+    (out, held.map(|(_, _, end)| end))
+}
+
+/// Steps after which a chain of end-of-step gimbal trig (see [`rk4_step_trig`]) is
+/// re-evaluated from the angles: 32 steps keep it within 1e-13 of `sin_cos(β)` at rates
+/// near the limit (test `chained_trig_stays_within_rounding_of_the_angles`).
+pub const TRIG_RESYNC_STEPS: u64 = 32;
+
+/// The gimbal trig of the current state carried from step to step (see
+/// [`rk4_step_trig`]): `sin_cos` of the angles is evaluated when the chain is empty (no
+/// cluster, a servo lag, the first step) or [`TRIG_RESYNC_STEPS`] long.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct TrigChain {
+    trig: Option<GimbalTrig>,
+    steps: u64,
+}
+
+impl TrigChain {
+    /// `(sin β_p, cos β_p)` of `x`, the state the chain was last advanced to (`None`
+    /// without a cluster).
+    pub fn current(&mut self, body: &RigidBody, x: &RigidState) -> Option<GimbalTrig> {
+        if self.trig.is_none() || self.steps >= TRIG_RESYNC_STEPS {
+            self.trig = body.gimbal_trig(x);
+            self.steps = 0;
+        }
+        self.trig
+    }
+
+    /// One RK4 step taken, with the end-of-step trig it returned (`None`: evaluate anew).
+    pub fn advance(&mut self, end: Option<GimbalTrig>) {
+        self.trig = end;
+        self.steps += 1;
+    }
 }
 
 #[cfg(test)]
@@ -96,11 +133,7 @@ mod tests {
         let k2 = b.derivative(&x.add_scaled(&k1, 0.5 * h), l);
         let k3 = b.derivative(&x.add_scaled(&k2, 0.5 * h), l);
         let k4 = b.derivative(&x.add_scaled(&k3, h), l);
-        let mut out = x
-            .add_scaled(&k1, h / 6.0)
-            .add_scaled(&k2, h / 3.0)
-            .add_scaled(&k3, h / 3.0)
-            .add_scaled(&k4, h / 6.0);
+        let mut out = x.rk4_update([&k1, &k2, &k3, &k4], h);
         out.q_body_eci = quat_normalize(&out.q_body_eci).unwrap();
         out
     }
@@ -141,6 +174,83 @@ mod tests {
                 assert_eq!(a.beta_rad, r.beta_rad, "β is integrated the same way");
             }
         }
+    }
+
+    #[test]
+    fn one_pass_update_is_the_textbook_rk4_sum() {
+        // x + h/6 k1 + h/3 k2 + h/3 k3 + h/6 k4, term by term, on arbitrary states.
+        let x = tumbling();
+        let k: Vec<RigidState> = (1..=4)
+            .map(|i| {
+                let f = i as f64;
+                let mut d = x.add_scaled(&x, 0.1 * f);
+                d.beta_rate_rad_s = [0.5 * f, -f, 2.0, f * f];
+                d.mass_kg = -0.01 * f;
+                d
+            })
+            .collect();
+        let h = 0.125;
+        let seq = x
+            .add_scaled(&k[0], h / 6.0)
+            .add_scaled(&k[1], h / 3.0)
+            .add_scaled(&k[2], h / 3.0)
+            .add_scaled(&k[3], h / 6.0);
+        let one = x.rk4_update([&k[0], &k[1], &k[2], &k[3]], h);
+        let close = |a: f64, b: f64| (a - b).abs() <= 4.0 * f64::EPSILON * a.abs().max(1.0);
+        let flat = |s: &RigidState| -> Vec<f64> {
+            let mut v: Vec<f64> = s.r_eci_m.iter().copied().collect();
+            v.extend(s.v_eci_m_s.iter());
+            v.extend(s.q_body_eci.coords.iter());
+            v.extend(s.omega_body_rad_s.iter());
+            v.extend(s.h_body_nms.iter());
+            v.extend(s.beta_rad);
+            v.extend(s.beta_rate_rad_s);
+            v.push(s.mass_kg);
+            v
+        };
+        for (i, (a, b)) in flat(&seq).iter().zip(flat(&one)).enumerate() {
+            assert!(close(*a, b), "component {i}: {a} vs {b}");
+        }
+    }
+
+    #[test]
+    fn chained_trig_stays_within_rounding_of_the_angles() {
+        use crate::dynamics::gimbal_trig::gimbal_trig;
+        use crate::hardware::cmg_cluster::CmgHardware;
+        let mut b = body(true);
+        b.cmg = Some(CmgHardware {
+            cluster: gnc_core::cmg::Cluster2Spe::new(25.0, &Mat3::identity()).unwrap(),
+            rate_limit_rad_s: 4.0,
+            servo_lag_s: 0.0,
+            failure: None,
+        });
+        // Rates near the limit, so the angles sweep several turns over the chain.
+        let loads = Loads {
+            gimbal_rate_cmd_rad_s: [3.9, -3.7, 2.3, -0.04],
+            ..Default::default()
+        };
+        let mut cache = IncrementCache::default();
+        let mut x = tumbling();
+        let mut trig = gimbal_trig(&x.beta_rad);
+        let mut worst = 0.0_f64;
+        for _ in 0..TRIG_RESYNC_STEPS {
+            let (next, end) = rk4_step_trig(&b, &x, Some(&trig), &loads, 0.125, &mut cache);
+            x = next;
+            trig = end.expect("held rates give the end-of-step trig");
+            for (p, (s, c)) in gimbal_trig(&x.beta_rad).iter().enumerate() {
+                worst = worst.max((trig[p].0 - s).abs()).max((trig[p].1 - c).abs());
+            }
+        }
+        // |β| reaches ~20 rad, where one ulp of β is 3.6e-15.
+        assert!(worst < 1e-13, "chained trig off by {worst:e}");
+        // A servo lag integrates the rates: no end-of-step trig to chain.
+        b.cmg.as_mut().unwrap().servo_lag_s = 0.05;
+        let t0 = gimbal_trig(&x.beta_rad);
+        assert!(
+            rk4_step_trig(&b, &x, Some(&t0), &loads, 0.125, &mut cache)
+                .1
+                .is_none()
+        );
     }
 
     #[test]

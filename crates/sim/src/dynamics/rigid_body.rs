@@ -12,7 +12,8 @@
 //! `M_c = −h_g R A_h(β) β̇` is evaluated inside every integrator stage, so the momentum
 //! exchange is exact. Total angular momentum `C^t(Λ) G` is conserved when `M = 0`.
 use super::gimbal_trig::{GimbalTrig, gimbal_trig};
-use crate::env::{Gravity, gravity_acceleration};
+use crate::env::Gravity;
+use crate::env::gravity_field::{RadialPowers, gravity_acceleration_powers};
 use crate::hardware::cmg_cluster::CmgHardware;
 use gnc_core::attitude::{dcm_from_quat, quat_rate};
 use gnc_core::cmg::Gimbals;
@@ -60,6 +61,36 @@ impl RigidState {
             beta_rad: add4(&self.beta_rad, &d.beta_rad, h),
             beta_rate_rad_s: add4(&self.beta_rate_rad_s, &d.beta_rate_rad_s, h),
             mass_kg: self.mass_kg + d.mass_kg * h,
+        }
+    }
+}
+
+impl RigidState {
+    /// The RK4 update `self + h/6 · (k1 + 2 k2 + 2 k3 + k4)` in one pass (the quaternion is
+    /// re-normalised by the caller).
+    pub fn rk4_update(&self, k: [&RigidState; 4], h: f64) -> RigidState {
+        let w = h / 6.0;
+        let v3 = |x: &Vec3, f: fn(&RigidState) -> &Vec3| {
+            x + (f(k[0]) + (f(k[1]) + f(k[2])) * 2.0 + f(k[3])) * w
+        };
+        let g4 = |x: &Gimbals, f: fn(&RigidState) -> &Gimbals| -> Gimbals {
+            core::array::from_fn(|p| {
+                x[p] + (f(k[0])[p] + (f(k[1])[p] + f(k[2])[p]) * 2.0 + f(k[3])[p]) * w
+            })
+        };
+        let q = |s: &RigidState| s.q_body_eci.coords;
+        RigidState {
+            r_eci_m: v3(&self.r_eci_m, |s| &s.r_eci_m),
+            v_eci_m_s: v3(&self.v_eci_m_s, |s| &s.v_eci_m_s),
+            q_body_eci: Quat::from(
+                self.q_body_eci.coords + (q(k[0]) + (q(k[1]) + q(k[2])) * 2.0 + q(k[3])) * w,
+            ),
+            omega_body_rad_s: v3(&self.omega_body_rad_s, |s| &s.omega_body_rad_s),
+            h_body_nms: v3(&self.h_body_nms, |s| &s.h_body_nms),
+            beta_rad: g4(&self.beta_rad, |s| &s.beta_rad),
+            beta_rate_rad_s: g4(&self.beta_rate_rad_s, |s| &s.beta_rate_rad_s),
+            mass_kg: self.mass_kg
+                + (k[0].mass_kg + (k[1].mass_kg + k[2].mass_kg) * 2.0 + k[3].mass_kg) * w,
         }
     }
 }
@@ -140,8 +171,25 @@ impl RigidBody {
         loads: &Loads,
         trig: Option<&GimbalTrig>,
     ) -> RigidState {
+        let rates = self
+            .cmg
+            .map(|c| c.rates(&x.beta_rate_rad_s, &loads.gimbal_rate_cmd_rad_s));
+        self.derivative_rates(x, loads, trig, rates.as_ref())
+    }
+
+    /// [`derivative_trig`](Self::derivative_trig) with the actual gimbal rates given
+    /// (`CmgHardware::rates` of this state: the integrator evaluates them once a step
+    /// when they are the held command). `rates` is ignored without a cluster.
+    pub(crate) fn derivative_rates(
+        &self,
+        x: &RigidState,
+        loads: &Loads,
+        trig: Option<&GimbalTrig>,
+        rates: Option<&Gimbals>,
+    ) -> RigidState {
         let c = dcm_from_quat(&x.q_body_eci);
-        let g = gravity_acceleration(&self.gravity, self.mu_m3_s2, &x.r_eci_m);
+        let powers = RadialPowers::of(&x.r_eci_m);
+        let g = gravity_acceleration_powers(&self.gravity, self.mu_m3_s2, &x.r_eci_m, &powers);
         let accel = if loads.force_body_n == Vec3::zeros() {
             // g + Cᵗ·0/m = g exactly: skip the product.
             g
@@ -152,7 +200,10 @@ impl RigidBody {
         let (h_cmg, m_cmg, beta_dot, rate_dot) = match &self.cmg {
             Some(cmg) => {
                 let u = &loads.gimbal_rate_cmd_rad_s;
-                let rates = cmg.rates(&x.beta_rate_rad_s, u);
+                let rates = match rates {
+                    Some(r) => *r,
+                    None => cmg.rates(&x.beta_rate_rad_s, u),
+                };
                 let (h, m) = match trig {
                     Some(t) => cmg.momentum_and_torque_trig(t, &rates),
                     None => cmg.momentum_and_torque(&x.beta_rad, &rates),
@@ -170,12 +221,11 @@ impl RigidBody {
         let mut m_ext = loads.torque_ext_body_nm;
         if self.gravity_gradient {
             // `crate::env::gravity_gradient_torque`, M = 3μ/r⁵ (r_b × J r_b), with |r_b| taken
-            // from the inertial r (a rotation keeps the norm): the sqrt and the division no
-            // longer wait for C(Λ) and share r² with the gravity term.
+            // from the inertial r (a rotation keeps the norm): the powers of r are the
+            // gravity term's.
             let r_b = c * x.r_eci_m;
-            let r2 = x.r_eci_m.norm_squared();
-            let r = r2.sqrt();
-            m_ext += r_b.cross(&(self.inertia_kg_m2 * r_b)) * (3.0 * self.mu_m3_s2 / (r2 * r2 * r));
+            let k = 3.0 * self.mu_m3_s2 * powers.inv_r3() * powers.inv_r2;
+            m_ext += r_b.cross(&(self.inertia_kg_m2 * r_b)) * k;
         }
         let omega_dot = self.inertia_inv
             * (loads.torque_actuator_body_nm + m_cmg + m_ext - omega.cross(&big_g));

@@ -96,22 +96,37 @@ impl CmgHardware {
     /// already known (the RK4 stages carry them by angle addition, see
     /// [`crate::dynamics::gimbal_trig`]).
     pub fn momentum_and_torque_trig(&self, trig: &GimbalTrig, rates: &Gimbals) -> (Vec3, Vec3) {
-        let m = self.mask();
-        let mut h = Vec3::zeros();
-        let mut hdot = Vec3::zeros();
-        for p in 0..4 {
-            let (s, c) = trig[p];
-            let w = rates[p] * m[p];
-            if p < 2 {
-                // h_p = (c, s, 0), ∂h_p/∂β_p = (−s, c, 0)
-                h += Vec3::new(c, s, 0.0) * m[p];
-                hdot += Vec3::new(-s, c, 0.0) * w;
-            } else {
-                // h_p = (c, 0, −s), ∂h_p/∂β_p = (−s, 0, −c)
-                h += Vec3::new(c, 0.0, -s) * m[p];
-                hdot += Vec3::new(-s, 0.0, -c) * w;
-            }
-        }
+        // h_p = (c_p, s_p, 0) for p = 1, 2 and (c_p, 0, −s_p) for p = 3, 4 (cluster axes);
+        // ∂h_p/∂β_p = (−s_p, c_p, 0) and (−s_p, 0, −c_p).
+        let [(s1, c1), (s2, c2), (s3, c3), (s4, c4)] = *trig;
+        // Rotor masks (1 on, 0 off), only when a rotor can be off: a product by a literal
+        // 1.0 or an added 0.0 is not folded away in floating point.
+        let (h, hdot) = if matches!(self.failure, Some((_, CmgFailureKind::RotorOff))) {
+            let m = self.mask();
+            let w = [0, 1, 2, 3].map(|p| rates[p] * m[p]);
+            (
+                Vec3::new(
+                    c1 * m[0] + c2 * m[1] + c3 * m[2] + c4 * m[3],
+                    s1 * m[0] + s2 * m[1],
+                    -(s3 * m[2] + s4 * m[3]),
+                ),
+                Vec3::new(
+                    -(s1 * w[0] + s2 * w[1] + s3 * w[2] + s4 * w[3]),
+                    c1 * w[0] + c2 * w[1],
+                    -(c3 * w[2] + c4 * w[3]),
+                ),
+            )
+        } else {
+            let [w1, w2, w3, w4] = *rates;
+            (
+                Vec3::new(c1 + c2 + c3 + c4, s1 + s2, -(s3 + s4)),
+                Vec3::new(
+                    -(s1 * w1 + s2 * w2 + s3 * w3 + s4 * w4),
+                    c1 * w1 + c2 * w2,
+                    -(c3 * w3 + c4 * w4),
+                ),
+            )
+        };
         let hg = self.cluster.h_g_nms();
         (self.r() * h * hg, -(self.r() * hdot) * hg)
     }
@@ -181,6 +196,25 @@ mod tests {
         assert!((hm - momentum(&beta) * 25.0).norm() < 1e-12);
         let a = jacobian(&beta) * nalgebra::Vector4::from(rates);
         assert!((m + a * 25.0).norm() < 1e-12);
+        // Rotor k off: its column of A_h and its h_k drop out, the others are unchanged.
+        for k in 0..4 {
+            let (hm, m) =
+                hw(Some((k, CmgFailureKind::RotorOff))).momentum_and_torque(&beta, &rates);
+            let mut jac = jacobian(&beta);
+            jac.column_mut(k).fill(0.0);
+            let (s, c) = beta[k].sin_cos();
+            let h_k = if k < 2 {
+                Vec3::new(c, s, 0.0)
+            } else {
+                Vec3::new(c, 0.0, -s)
+            };
+            assert!(
+                (hm - (momentum(&beta) - h_k) * 25.0).norm() < 1e-12,
+                "rotor {k}"
+            );
+            let a = jac * nalgebra::Vector4::from(rates);
+            assert!((m + a * 25.0).norm() < 1e-12, "rotor {k}");
+        }
     }
 
     #[test]

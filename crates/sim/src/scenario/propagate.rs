@@ -1,6 +1,6 @@
 //! Propagation of one minor frame with the integration split at every on/off edge.
-use crate::dynamics::gimbal_trig::{GimbalTrig, IncrementCache};
-use crate::dynamics::{Loads, RigidBody, RigidState, rk4_step_trig};
+use crate::dynamics::gimbal_trig::IncrementCache;
+use crate::dynamics::{Loads, RigidBody, RigidState, TrigChain, rk4_step_trig};
 use crate::env::magnetic_dipole::dipole_field_eci_t;
 use crate::hardware::magnetorquer::Magnetorquers;
 use crate::hardware::thruster_bank::ThrusterBank;
@@ -15,14 +15,14 @@ pub struct Pulses {
 
 /// Integrates `[t, t + T_q)` with RK4 steps of at most `h`, stopping exactly at every
 /// thruster and magnetorquer window edge; loads are constant inside each segment.
-/// `trig0`: `(sin β, cos β)` of `x0`'s gimbal angles if already known (see
-/// [`RigidBody::gimbal_trig`]); the first step uses it instead of recomputing it. `cache`
-/// carries the stage increments across frames (see [`IncrementCache`]).
+/// `trig`: the gimbal trig carried from step to step ([`TrigChain`], at `x0` on entry, at
+/// the returned state on return). `cache` carries the stage increments across frames (see
+/// [`IncrementCache`]).
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn propagate_frame(
     body: &RigidBody,
     x0: &RigidState,
-    trig0: Option<&GimbalTrig>,
+    trig: &mut TrigChain,
     cache: &mut IncrementCache,
     base: &Loads,
     pulses: &Pulses,
@@ -49,7 +49,6 @@ pub(crate) fn propagate_frame(
     let cuts = &mut cuts[..n_cuts];
     cuts.sort_by(f64::total_cmp);
     let mut x = *x0;
-    let mut trig0 = trig0;
     let mut t0 = t_s;
     for &te in cuts.iter() {
         let seg = te - t0;
@@ -73,13 +72,10 @@ pub(crate) fn propagate_frame(
         let n = (seg / h_max_s - 1e-9).ceil().max(1.0);
         let step = seg / n;
         for _ in 0..n as u64 {
-            x = match trig0.take() {
-                Some(t0) => rk4_step_trig(body, &x, Some(t0), &loads, step, cache),
-                None => {
-                    let t = body.gimbal_trig(&x);
-                    rk4_step_trig(body, &x, t.as_ref(), &loads, step, cache)
-                }
-            };
+            let t0 = trig.current(body, &x);
+            let (next, end) = rk4_step_trig(body, &x, t0.as_ref(), &loads, step, cache);
+            x = next;
+            trig.advance(end);
         }
         t0 = te;
     }

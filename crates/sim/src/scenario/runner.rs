@@ -18,7 +18,7 @@ use super::topics::{
 use super::validate::inertia_matrix;
 use crate::SimError;
 use crate::dynamics::gimbal_trig::IncrementCache;
-use crate::dynamics::{Loads, RigidBody, RigidState};
+use crate::dynamics::{Loads, RigidBody, RigidState, TrigChain};
 use crate::env::magnetic_dipole::dipole_field_eci_t;
 use crate::env::{Gravity, J2_EGM96, MU_EARTH_M3_S2, R_EARTH_EQ_M, circular_orbit_state};
 use crate::hardware::cmg_cluster::CmgHardware;
@@ -136,17 +136,21 @@ fn truth_error(guidance: &AttitudeGuidance, t_s: f64, x: &RigidState) -> (f64, [
 }
 
 fn finite_state(x: &RigidState) -> bool {
-    x.r_eci_m
-        .iter()
-        .chain(x.v_eci_m_s.iter())
-        .chain(x.omega_body_rad_s.iter())
-        .chain(x.h_body_nms.iter())
-        .all(|c| c.is_finite())
-        && x.q_body_eci.coords.iter().all(|c| c.is_finite())
-        && x.beta_rad
-            .iter()
-            .chain(x.beta_rate_rad_s.iter())
-            .all(|c| c.is_finite())
+    // `c · 0` is 0 for a finite `c` and NaN otherwise, so the sum is 0 exactly when every
+    // component is finite (no branch per component, no overflow).
+    let zero_if_finite = |s: f64, c: &f64| s + c * 0.0;
+    let sum = [
+        x.r_eci_m.as_slice(),
+        x.v_eci_m_s.as_slice(),
+        x.omega_body_rad_s.as_slice(),
+        x.h_body_nms.as_slice(),
+        x.q_body_eci.coords.as_slice(),
+        &x.beta_rad,
+        &x.beta_rate_rad_s,
+    ]
+    .iter()
+    .fold(0.0, |s, part| part.iter().fold(s, zero_if_finite));
+    sum == 0.0
 }
 
 /// The flight application, with the actuator the scenario asks for.
@@ -355,6 +359,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
     };
 
     let mut increments = IncrementCache::default();
+    let mut trig_chain = TrigChain::default();
     for frame in 0..=n_frames {
         t = frame as f64 * t_q;
         if let (Some(fl), Some(hw)) = (&failure, body.cmg.as_mut()) {
@@ -369,9 +374,9 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
                 fsw.actuator_mut().set_failed(Some(idx));
             }
         }
-        // sin/cos of the gimbal angles once per frame: the momentum below and the first
-        // integration stage share them.
-        let trig0 = body.gimbal_trig(&x);
+        // sin/cos of the gimbal angles once per frame, carried over from the last
+        // integration stage: the momentum below and the first stage share them.
+        let trig0 = trig_chain.current(&body, &x);
         let h_total = body.momentum_body_nms_trig(&x, trig0.as_ref());
         let b_body = if pulses.magnetorquers.is_some() {
             dcm_from_quat(&x.q_body_eci) * dipole_field_eci_t(&x.r_eci_m, epoch_s + t)
@@ -414,16 +419,23 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
         let torque = tm.torque_expected_body_nm;
         max_torque = max_torque.max(torque.amax());
 
-        // True error against the same guidance programme, from the true state.
-        let (angle, axes) = truth_error(&truth_guidance, t, &x);
-        if angle > 60.0 {
-            last_above_60 = t;
-        }
-        if t >= settle {
-            stats.add(angle, &axes);
+        // True error against the same guidance programme, from the true state, at the
+        // control instants (the metrics) and on logging frames.
+        let log_frame = frame % log_every == 0;
+        let (angle, axes) = if tm.control_frame || log_frame {
+            truth_error(&truth_guidance, t, &x)
+        } else {
+            (f64::NAN, [f64::NAN; 3])
+        };
+        if tm.control_frame {
+            if angle > 60.0 {
+                last_above_60 = t;
+            }
+            if t >= settle {
+                stats.add(angle, &axes);
+            }
         }
 
-        let log_frame = frame % log_every == 0;
         // The CMG message feeds the statistics (control frames) and the log/series.
         let want_cmg = tm.control_frame
             || (log_frame
@@ -649,7 +661,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
         x = propagate_frame(
             &body,
             &x,
-            trig0.as_ref(),
+            &mut trig_chain,
             &mut increments,
             &out.loads,
             &pulses,
