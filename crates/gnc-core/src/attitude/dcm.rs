@@ -81,13 +81,45 @@ pub fn quat_from_dcm(c: &Mat3) -> Quat {
         )
     };
     let q = if q.w < 0.0 { -q } else { q };
-    super::quat_normalize(&q).unwrap_or_else(Quat::identity)
+    // For an orthonormal `c` the result is a unit quaternion to a few ulp: one Newton step
+    // `q (3 − |q|²)/2` then removes the residual without a root or a division (its error
+    // is O(ε²)). Anything further from unit (a matrix that is not a rotation) is
+    // normalised in full; non-finite input gives the identity.
+    let n2 = q.norm_squared();
+    if (n2 - 1.0).abs() < 1e-8 {
+        q * (0.5 * (3.0 - n2))
+    } else {
+        super::quat_normalize(&q).unwrap_or_else(Quat::identity)
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
+
+    #[test]
+    fn quat_from_dcm_is_unit_for_rotations_and_for_scaled_matrices() {
+        for q in [
+            Quat::new(0.9, 0.2, -0.3, 0.1).normalize(),
+            Quat::new(0.01, 0.7, 0.5, -0.5).normalize(),
+            Quat::new(0.0, 0.0, 0.6, 0.8),
+        ] {
+            let c = dcm_from_quat(&q);
+            let back = quat_from_dcm(&c);
+            assert!((back.norm() - 1.0).abs() <= 4.0 * f64::EPSILON, "{back:?}");
+            // Not a rotation (scaled by 1.1): still a unit quaternion, along the same axis.
+            let scaled = quat_from_dcm(&(c * 1.1));
+            assert!(
+                (scaled.norm() - 1.0).abs() <= 4.0 * f64::EPSILON,
+                "{scaled:?}"
+            );
+        }
+        assert_eq!(
+            quat_from_dcm(&(Mat3::identity() * f64::NAN)),
+            Quat::identity()
+        );
+    }
 
     #[test]
     fn expanded_form_is_the_spec_product() {

@@ -38,8 +38,8 @@ pub fn orbital_frame(r_eci_m: &Vec3, v_eci_m_s: &Vec3, a_eci_m_s2: &Vec3) -> Opt
     {
         return None;
     }
-    let r = r2.sqrt();
-    let h_norm = h2.sqrt();
+    let r = libm::sqrt(r2);
+    let h_norm = libm::sqrt(h2);
     let inv_r = 1.0 / r;
     let inv_h = 1.0 / h_norm;
     let o1 = r_eci_m * inv_r;

@@ -55,8 +55,12 @@ impl PairState {
         let z = -(s3 + s4);
         // q_s = (4 − s²)^½ without cancellation near |s| = 2: x12² + y² = 4 cos²((β1 − β2)/2),
         // so 4 − y² = x12² + 4 sin²((β1 − β2)/2) (and likewise for pair 3-4).
-        let q_y = libm::hypot(x12, 2.0 * libm::sin(0.5 * (b1 - b2))).max(Q_MIN);
-        let q_z = libm::hypot(x34, 2.0 * libm::sin(0.5 * (b3 - b4))).max(Q_MIN);
+        // Both legs lie in [−2, 2], so x² + y² cannot overflow, and it underflows only when
+        // both are below ~1e-154, far under the Q_MIN clamp: a plain root gives hypot's value
+        // (to an ulp) at a fraction of its cost.
+        let leg = |a: f64, b: f64| libm::sqrt(a * a + b * b).max(Q_MIN);
+        let q_y = leg(x12, 2.0 * libm::sin(0.5 * (b1 - b2)));
+        let q_z = leg(x34, 2.0 * libm::sin(0.5 * (b3 - b4)));
         Self {
             x: [x1, x2, x3, x4],
             s: [s1, s2, s3, s4],

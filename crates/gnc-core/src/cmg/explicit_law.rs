@@ -22,7 +22,6 @@ use super::Gimbals;
 use super::distribution::{Distribution, PairState};
 use crate::error::positive;
 use crate::{ParamError, Vec3, finite};
-use nalgebra::Matrix4;
 
 /// Health of the cluster at one solve.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -211,7 +210,24 @@ impl ExplicitLaw {
         let [x1, x2, x3, x4] = p.x;
         let [y1, y2, z3, z4] = p.s;
         let g = self.dist.gradient(p);
-        Matrix4::new(
+        // Laplace expansion along rows 2, 3 (`[x1 x2 0 0]`, `[0 0 −x3 −x4]`): only the four
+        // column pairs with one column from each pair are non-zero, each times the
+        // complementary 2×2 minor of rows 1, 4 (test `system_determinant_is_the_lu_one`).
+        // Minor of rows 1 (`[−y1 −y2 −z3 −z4]`) and 4 (`a_fᵗ`) on columns (j, k):
+        // `r1_j g_k − r1_k g_j`.
+        let minor = |r1j: f64, gj: f64, r1k: f64, gk: f64| r1j * gk - r1k * gj;
+        let (m24, m23) = (minor(-y2, g.y, -z4, g.w), minor(-y2, g.y, -z3, g.z));
+        let (m14, m13) = (minor(-y1, g.x, -z4, g.w), minor(-y1, g.x, -z3, g.z));
+        x1 * x3 * m24 - x1 * x4 * m23 - x2 * x3 * m14 + x2 * x4 * m13
+    }
+
+    /// The same determinant by LU of the assembled 4×4 (reference for the tests).
+    #[cfg(test)]
+    fn system_determinant_lu(&self, p: &PairState) -> f64 {
+        let [x1, x2, x3, x4] = p.x;
+        let [y1, y2, z3, z4] = p.s;
+        let g = self.dist.gradient(p);
+        nalgebra::Matrix4::new(
             -y1, -y2, -z3, -z4, //
             x1, x2, 0.0, 0.0, //
             0.0, 0.0, -x3, -x4, //
@@ -230,6 +246,25 @@ mod tests {
 
     fn law() -> ExplicitLaw {
         ExplicitLaw::new(Distribution::new(0.5, 0.5).unwrap(), 0.05, 0.05).unwrap()
+    }
+
+    #[test]
+    fn system_determinant_is_the_lu_one() {
+        let l = law();
+        let mut worst = 0.0_f64;
+        // A deterministic sweep of gimbal states (an LCG), including near-singular pairs.
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            seed = seed.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 6.4 - 3.2
+        };
+        for _ in 0..2000 {
+            let beta = [next(), next(), next(), next()];
+            let p = PairState::at(&beta);
+            let (a, b) = (l.system_determinant(&p), l.system_determinant_lu(&p));
+            worst = worst.max((a - b).abs() / b.abs().max(1.0));
+        }
+        assert!(worst < 1e-12, "{worst:e}");
     }
 
     #[test]

@@ -1,6 +1,6 @@
 //! The executive: `Fsw::step` once per minor frame `T_q` (SPEC §5).
 use super::{ActuatorCommand, FswStatus, SensorPacket, TorqueActuator};
-use crate::attitude::{attitude_error, quat_normalize};
+use crate::attitude::attitude_error;
 use crate::control::{AttitudeLaw, AttitudeLawInput, AttitudeLawParams};
 use crate::error::positive;
 use crate::filter::ErrorFilter;
@@ -166,10 +166,11 @@ impl<A: TorqueActuator> Fsw<A> {
             status,
         };
 
-        let q_meas = quat_normalize(&packet.q_body_eci).filter(|_| {
-            let n = packet.q_body_eci.norm();
-            (0.99..=1.01).contains(&n) && finite::vec3(&packet.omega_body_rad_s)
-        });
+        // A measured attitude within 1 % of unit norm (NaN or ∞ fails the range) and a
+        // finite rate; normalised with the norm already taken.
+        let n = packet.q_body_eci.norm();
+        let q_meas = ((0.99..=1.01).contains(&n) && finite::vec3(&packet.omega_body_rad_s))
+            .then(|| packet.q_body_eci * (1.0 / n));
         let target = self
             .guidance
             .target(packet.t_s, &packet.r_eci_m, &packet.v_eci_m_s);

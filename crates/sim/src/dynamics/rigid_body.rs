@@ -70,27 +70,66 @@ impl RigidState {
     /// re-normalised by the caller).
     pub fn rk4_update(&self, k: [&RigidState; 4], h: f64) -> RigidState {
         let w = h / 6.0;
-        let v3 = |x: &Vec3, f: fn(&RigidState) -> &Vec3| {
-            x + (f(k[0]) + (f(k[1]) + f(k[2])) * 2.0 + f(k[3])) * w
+        let [k1, k2, k3, k4] = k;
+        let v3 = |x: &Vec3, a: &Vec3, b: &Vec3, c: &Vec3, d: &Vec3| x + (a + (b + c) * 2.0 + d) * w;
+        let g4 = |x: &Gimbals, a: &Gimbals, b: &Gimbals, c: &Gimbals, d: &Gimbals| {
+            let mut out = *x;
+            for p in 0..4 {
+                out[p] += (a[p] + (b[p] + c[p]) * 2.0 + d[p]) * w;
+            }
+            out
         };
-        let g4 = |x: &Gimbals, f: fn(&RigidState) -> &Gimbals| -> Gimbals {
-            core::array::from_fn(|p| {
-                x[p] + (f(k[0])[p] + (f(k[1])[p] + f(k[2])[p]) * 2.0 + f(k[3])[p]) * w
-            })
-        };
-        let q = |s: &RigidState| s.q_body_eci.coords;
+        let (q1, q2, q3, q4) = (
+            &k1.q_body_eci.coords,
+            &k2.q_body_eci.coords,
+            &k3.q_body_eci.coords,
+            &k4.q_body_eci.coords,
+        );
         RigidState {
-            r_eci_m: v3(&self.r_eci_m, |s| &s.r_eci_m),
-            v_eci_m_s: v3(&self.v_eci_m_s, |s| &s.v_eci_m_s),
-            q_body_eci: Quat::from(
-                self.q_body_eci.coords + (q(k[0]) + (q(k[1]) + q(k[2])) * 2.0 + q(k[3])) * w,
+            r_eci_m: v3(
+                &self.r_eci_m,
+                &k1.r_eci_m,
+                &k2.r_eci_m,
+                &k3.r_eci_m,
+                &k4.r_eci_m,
             ),
-            omega_body_rad_s: v3(&self.omega_body_rad_s, |s| &s.omega_body_rad_s),
-            h_body_nms: v3(&self.h_body_nms, |s| &s.h_body_nms),
-            beta_rad: g4(&self.beta_rad, |s| &s.beta_rad),
-            beta_rate_rad_s: g4(&self.beta_rate_rad_s, |s| &s.beta_rate_rad_s),
-            mass_kg: self.mass_kg
-                + (k[0].mass_kg + (k[1].mass_kg + k[2].mass_kg) * 2.0 + k[3].mass_kg) * w,
+            v_eci_m_s: v3(
+                &self.v_eci_m_s,
+                &k1.v_eci_m_s,
+                &k2.v_eci_m_s,
+                &k3.v_eci_m_s,
+                &k4.v_eci_m_s,
+            ),
+            q_body_eci: Quat::from(self.q_body_eci.coords + (q1 + (q2 + q3) * 2.0 + q4) * w),
+            omega_body_rad_s: v3(
+                &self.omega_body_rad_s,
+                &k1.omega_body_rad_s,
+                &k2.omega_body_rad_s,
+                &k3.omega_body_rad_s,
+                &k4.omega_body_rad_s,
+            ),
+            h_body_nms: v3(
+                &self.h_body_nms,
+                &k1.h_body_nms,
+                &k2.h_body_nms,
+                &k3.h_body_nms,
+                &k4.h_body_nms,
+            ),
+            beta_rad: g4(
+                &self.beta_rad,
+                &k1.beta_rad,
+                &k2.beta_rad,
+                &k3.beta_rad,
+                &k4.beta_rad,
+            ),
+            beta_rate_rad_s: g4(
+                &self.beta_rate_rad_s,
+                &k1.beta_rate_rad_s,
+                &k2.beta_rate_rad_s,
+                &k3.beta_rate_rad_s,
+                &k4.beta_rate_rad_s,
+            ),
+            mass_kg: self.mass_kg + (k1.mass_kg + (k2.mass_kg + k3.mass_kg) * 2.0 + k4.mass_kg) * w,
         }
     }
 }

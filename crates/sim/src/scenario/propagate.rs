@@ -32,6 +32,10 @@ pub(crate) fn propagate_frame(
     epoch_unix_s: f64,
 ) -> RigidState {
     let t_end = t_s + t_q_s;
+    if pulses.thrusters.is_none() && pulses.magnetorquers.is_none() {
+        // No on/off actuators: one segment, the frame itself, with the base loads.
+        return integrate_segment(body, x0, trig, cache, base, t_end - t_s, h_max_s);
+    }
     // At most 2 edges per thruster and per magnetorquer axis, plus the frame end: no heap.
     let mut cuts = [0.0_f64; 2 * 8 + 2 * 3 + 1];
     let mut n_cuts = 0;
@@ -69,15 +73,30 @@ pub(crate) fn propagate_frame(
             let b_body = dcm_from_quat(&x.q_body_eci) * b_eci;
             loads.torque_ext_body_nm += m.torque_at(mid, &b_body);
         }
-        let n = (seg / h_max_s - 1e-9).ceil().max(1.0);
-        let step = seg / n;
-        for _ in 0..n as u64 {
-            let t0 = trig.current(body, &x);
-            let (next, end) = rk4_step_trig(body, &x, t0.as_ref(), &loads, step, cache);
-            x = next;
-            trig.advance(end);
-        }
+        x = integrate_segment(body, &x, trig, cache, &loads, seg, h_max_s);
         t0 = te;
+    }
+    x
+}
+
+/// `seg` seconds under constant `loads`, in equal RK4 steps of at most `h_max_s`.
+fn integrate_segment(
+    body: &RigidBody,
+    x0: &RigidState,
+    trig: &mut TrigChain,
+    cache: &mut IncrementCache,
+    loads: &Loads,
+    seg: f64,
+    h_max_s: f64,
+) -> RigidState {
+    let n = (seg / h_max_s - 1e-9).ceil().max(1.0);
+    let step = seg / n;
+    let mut x = *x0;
+    for _ in 0..n as u64 {
+        let t0 = trig.current(body, &x);
+        let (next, end) = rk4_step_trig(body, &x, t0.as_ref(), loads, step, cache);
+        x = next;
+        trig.advance(end);
     }
     x
 }

@@ -136,20 +136,17 @@ fn truth_error(guidance: &AttitudeGuidance, t_s: f64, x: &RigidState) -> (f64, [
 }
 
 fn finite_state(x: &RigidState) -> bool {
-    // `c · 0` is 0 for a finite `c` and NaN otherwise, so the sum is 0 exactly when every
-    // component is finite (no branch per component, no overflow).
-    let zero_if_finite = |s: f64, c: &f64| s + c * 0.0;
-    let sum = [
-        x.r_eci_m.as_slice(),
-        x.v_eci_m_s.as_slice(),
-        x.omega_body_rad_s.as_slice(),
-        x.h_body_nms.as_slice(),
-        x.q_body_eci.coords.as_slice(),
-        &x.beta_rad,
-        &x.beta_rate_rad_s,
-    ]
-    .iter()
-    .fold(0.0, |s, part| part.iter().fold(s, zero_if_finite));
+    // `c · 0` is 0 for a finite `c` and NaN otherwise, so a sum of such products is 0
+    // exactly when every component is finite (no branch per component, no overflow); one
+    // partial sum per state part keeps the additions independent.
+    let zeros = |part: &[f64]| part.iter().fold(0.0, |s, c| s + c * 0.0);
+    let sum = zeros(x.r_eci_m.as_slice())
+        + zeros(x.v_eci_m_s.as_slice())
+        + zeros(x.omega_body_rad_s.as_slice())
+        + zeros(x.h_body_nms.as_slice())
+        + zeros(x.q_body_eci.coords.as_slice())
+        + zeros(&x.beta_rad)
+        + zeros(&x.beta_rate_rad_s);
     sum == 0.0
 }
 

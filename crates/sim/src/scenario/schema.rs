@@ -420,7 +420,8 @@ pub enum GravityModel {
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Metrics {
-    /// Attitude-error statistics are taken from this time on (s).
+    /// Attitude-error statistics are taken from this time on (s), sampled at the flight
+    /// software's control instants (every `fsw.t_u_s`).
     #[serde(default = "default_settle")]
     pub settle_after_s: f64,
 }

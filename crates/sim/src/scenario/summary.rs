@@ -2,7 +2,8 @@
 //! series kept in memory.
 use serde::Serialize;
 
-/// Figures of merit of an attitude run.
+/// Figures of merit of an attitude run. The attitude-error figures sample the true error
+/// at the flight software's control instants (every `fsw.t_u_s`).
 #[derive(Clone, Debug, Serialize, PartialEq)]
 pub struct AttitudeMetrics {
     /// Statistics start here (s).
