@@ -101,6 +101,20 @@ fn solve_pair(
     (a * w0 + c * w1, b * w0 + d * w1, det, true)
 }
 
+/// The flagged safe output for non-finite input: zero rates, `invalid_input` set.
+const INVALID_INPUT: SteeringOutput = SteeringOutput {
+    v_rad_s: [0.0; 4],
+    health: CmgHealth {
+        det_pair12: 0.0,
+        det_pair34: 0.0,
+        det_system: 0.0,
+        f_rho: 0.0,
+        near_singular_12: false,
+        near_singular_34: false,
+        invalid_input: true,
+    },
+};
+
 impl ExplicitLaw {
     /// Law with distribution `ρ`, `k_f`, singular threshold `delta_sing` on the pair
     /// determinants (`0 < δ < 1`) and damping `lambda0 > 0`.
@@ -126,20 +140,8 @@ impl ExplicitLaw {
 
     /// Gimbal rates for the normalised momentum rate `m^g` (cluster axes, 1/s) at `β`.
     pub fn solve(&self, beta: &Gimbals, m_g: &Vec3) -> SteeringOutput {
-        let bad = SteeringOutput {
-            v_rad_s: [0.0; 4],
-            health: CmgHealth {
-                det_pair12: 0.0,
-                det_pair34: 0.0,
-                det_system: 0.0,
-                f_rho: 0.0,
-                near_singular_12: false,
-                near_singular_34: false,
-                invalid_input: true,
-            },
-        };
         if !beta.iter().all(|b| b.is_finite()) {
-            return bad;
+            return INVALID_INPUT;
         }
         self.solve_at(&PairState::at(beta), m_g)
     }
@@ -148,20 +150,8 @@ impl ExplicitLaw {
     /// caller that also needs `sin β_p`, `cos β_p` evaluates them once). `p` must come from
     /// [`PairState::at`] of finite angles.
     pub fn solve_at(&self, p: &PairState, m_g: &Vec3) -> SteeringOutput {
-        let bad = SteeringOutput {
-            v_rad_s: [0.0; 4],
-            health: CmgHealth {
-                det_pair12: 0.0,
-                det_pair34: 0.0,
-                det_system: 0.0,
-                f_rho: 0.0,
-                near_singular_12: false,
-                near_singular_34: false,
-                invalid_input: true,
-            },
-        };
         if !finite::vec3(m_g) {
-            return bad;
+            return INVALID_INPUT;
         }
         let p = *p;
         let f = self.dist.f(&p);
@@ -189,7 +179,7 @@ impl ExplicitLaw {
         );
         let v = [v1, v2, v3, v4];
         if !v.iter().all(|x| x.is_finite()) || !big_d.is_finite() {
-            return bad;
+            return INVALID_INPUT;
         }
         SteeringOutput {
             v_rad_s: v,
