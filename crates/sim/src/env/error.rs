@@ -91,9 +91,63 @@ pub fn require_in_range(
     }
 }
 
+/// Checks `value > 0` (and finiteness); `unit` goes into the message.
+pub fn require_positive(argument: &'static str, value: f64, unit: &str) -> Result<f64, EnvError> {
+    require_finite(argument, value)?;
+    if value > 0.0 {
+        Ok(value)
+    } else {
+        Err(EnvError::OutOfRange {
+            argument,
+            value,
+            allowed: format!("(0, ∞) {unit}"),
+        })
+    }
+}
+
+/// Checks that the altitude `alt_m` is finite and not below `min_alt_m` (a model's floor).
+pub fn require_not_below(
+    argument: &'static str,
+    alt_m: f64,
+    min_alt_m: f64,
+) -> Result<f64, EnvError> {
+    require_finite(argument, alt_m)?;
+    if alt_m < min_alt_m {
+        return Err(EnvError::BelowSurface {
+            argument,
+            alt_m,
+            min_alt_m,
+        });
+    }
+    Ok(alt_m)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn positive_and_floor_checks_refuse_with_the_right_error() {
+        assert_eq!(require_positive("re_m", 6.4e6, "m").unwrap(), 6.4e6);
+        let e = require_positive("re_m", 0.0, "m").unwrap_err();
+        assert!(e.to_string().contains("(0, ∞) m"), "{e}");
+        assert!(matches!(
+            require_positive("re_m", f64::NAN, "m"),
+            Err(EnvError::NotFinite { .. })
+        ));
+        assert_eq!(require_not_below("alt_m", 0.0, 0.0).unwrap(), 0.0);
+        assert!(matches!(
+            require_not_below("alt_m", -1.0, 0.0),
+            Err(EnvError::BelowSurface {
+                argument: "alt_m",
+                ..
+            })
+        ));
+        assert!(matches!(
+            require_not_below("alt_m", f64::INFINITY, 0.0),
+            Err(EnvError::NotFinite { .. })
+        ));
+    }
 
     #[test]
     fn range_check_names_argument_and_range() {

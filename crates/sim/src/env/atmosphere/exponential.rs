@@ -8,7 +8,7 @@
 //! position or solar-activity dependence: a mean static atmosphere (≈ moderate solar
 //! activity), cheap enough for the attitude loop.
 
-use crate::env::error::{EnvError, require_finite};
+use crate::env::error::{EnvError, require_not_below};
 
 /// One row of Vallado's table 8-4: base altitude (km), nominal density (kg/m³), scale
 /// height (km).
@@ -83,14 +83,7 @@ impl ExponentialAtmosphere {
     /// The table row used at `alt_m` (the last one whose base is ≤ the altitude), with the
     /// same refusals as [`Self::density_kg_m3`].
     pub fn band(alt_m: f64) -> Result<ExponentialBand, EnvError> {
-        require_finite("alt_m", alt_m)?;
-        if alt_m < 0.0 {
-            return Err(EnvError::BelowSurface {
-                argument: "alt_m",
-                alt_m,
-                min_alt_m: 0.0,
-            });
-        }
+        require_not_below("alt_m", alt_m, 0.0)?;
         if alt_m > EXPONENTIAL_MAX_ALT_M {
             return Err(EnvError::OutOfRange {
                 argument: "alt_m",

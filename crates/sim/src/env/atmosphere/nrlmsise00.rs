@@ -30,7 +30,7 @@ use hifitime::Epoch;
 use nrlmsise00::{Input, MagneticActivity, Model};
 
 use super::space_weather::SpaceWeather;
-use crate::env::error::{EnvError, require_finite, require_in_range};
+use crate::env::error::{EnvError, require_finite, require_in_range, require_not_below};
 
 /// Highest altitude accepted, m. NRLMSISE-00 is fitted from the ground to the exobase
 /// (its published test cases go to 1000 km); above it the drag of any spacecraft is
@@ -98,14 +98,7 @@ pub fn nrlmsise00(
     alt_m: f64,
     sw: &SpaceWeather,
 ) -> Result<Nrlmsise00Output, EnvError> {
-    require_finite("alt_m", alt_m)?;
-    if alt_m < 0.0 {
-        return Err(EnvError::BelowSurface {
-            argument: "alt_m",
-            alt_m,
-            min_alt_m: 0.0,
-        });
-    }
+    require_not_below("alt_m", alt_m, 0.0)?;
     require_in_range("alt_m", alt_m, 0.0, NRLMSISE00_MAX_ALT_M, "m")?;
     let half_pi = std::f64::consts::FRAC_PI_2;
     require_in_range("lat_rad", lat_rad, -half_pi, half_pi, "rad")?;

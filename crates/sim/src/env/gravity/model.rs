@@ -10,7 +10,7 @@ use nalgebra::Vector3;
 use super::coefficients::{GravityField, MAX_DEGREE, central_field, egm96_field, jgm3_field};
 use super::harmonics::{Factors, Series, factors};
 use crate::env::EnvError;
-use crate::env::error::require_finite;
+use crate::env::error::{require_finite, require_positive};
 
 /// WGS84 semi-major axis (m), NIMA TR8350.2 (2000) Table 3.1: the checked evaluations
 /// refuse points inside the ellipsoid.
@@ -48,19 +48,6 @@ impl core::fmt::Debug for GravityModel {
             .field("re_m", &self.re_m)
             .field("c20", &self.c20)
             .finish()
-    }
-}
-
-fn positive(argument: &'static str, value: f64, unit: &str) -> Result<f64, EnvError> {
-    require_finite(argument, value)?;
-    if value > 0.0 {
-        Ok(value)
-    } else {
-        Err(EnvError::OutOfRange {
-            argument,
-            value,
-            allowed: format!("(0, ∞) {unit}"),
-        })
     }
 }
 
@@ -134,8 +121,8 @@ impl GravityModel {
     /// `n` with `μ Rⁿ`. `mu_m3_s2 > 0`, `re_m > 0`, both finite.
     pub fn with_constants(self, mu_m3_s2: f64, re_m: f64) -> Result<Self, EnvError> {
         Ok(Self {
-            mu_m3_s2: positive("mu_m3_s2", mu_m3_s2, "m³/s²")?,
-            re_m: positive("re_m", re_m, "m")?,
+            mu_m3_s2: require_positive("mu_m3_s2", mu_m3_s2, "m³/s²")?,
+            re_m: require_positive("re_m", re_m, "m")?,
             ..self
         })
     }

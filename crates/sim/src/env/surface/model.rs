@@ -14,8 +14,9 @@
 //! `ρ_s = 0.1, ρ_d = 0.1` (absorbed 0.8). `C_d = 2.2`.
 use super::drag::DEFAULT_DRAG_COEFFICIENT;
 use super::panels::SunTrackingPanel;
-use super::plate::{Plate, require_positive};
+use super::plate::Plate;
 use crate::env::EnvError;
+use crate::env::error::require_positive;
 use nalgebra::Vector3;
 
 /// Largest drag coefficient accepted (free-molecular flat-plate values are 2–3).

@@ -6,7 +6,7 @@
 //! `1 − ρ_s − ρ_d`, is absorbed (Montenbruck & Gill, *Satellite Orbits*, §3.4.1; Wertz,
 //! *Spacecraft Attitude Determination and Control*, §17.2).
 use crate::env::EnvError;
-use crate::env::error::{require_finite, require_in_range};
+use crate::env::error::{require_finite, require_in_range, require_positive};
 use nalgebra::Vector3;
 
 /// Tolerance on `|normal| = 1` at construction.
@@ -82,24 +82,6 @@ impl Plate {
             normal_body,
             ..*self
         }
-    }
-}
-
-/// `value > 0` and finite.
-pub(crate) fn require_positive(
-    argument: &'static str,
-    value: f64,
-    unit: &str,
-) -> Result<f64, EnvError> {
-    require_finite(argument, value)?;
-    if value > 0.0 {
-        Ok(value)
-    } else {
-        Err(EnvError::OutOfRange {
-            argument,
-            value,
-            allowed: format!("(0, inf) {unit}"),
-        })
     }
 }
 
