@@ -28,6 +28,6 @@ cargo bench --bench core_laws --bench sim_throughput --bench env_models --bench 
 step "Python: .venv, wheel, pytest"
 if [ ! -x .venv/bin/python ]; then python3 -m venv .venv; fi
 .venv/bin/python -m pip install -q --upgrade pip
-.venv/bin/python -m pip install -q numpy pytest mcap matplotlib
+.venv/bin/python -m pip install -q numpy pytest mcap mcap-ros2-support matplotlib
 .venv/bin/python -m pip install -q ./python
 .venv/bin/python -m pytest -q python/tests

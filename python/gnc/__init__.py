@@ -414,6 +414,8 @@ def _stack(values: List[Any]) -> np.ndarray:
     ``float64`` (JSON ``null``, which is how NaN is logged, becomes NaN); anything else an
     ``object`` array.
     """
+    if isinstance(values, np.ndarray):  # a CDR channel, decoded as a whole
+        return values
     present = [v for v in values if v is not None]
     if present and all(isinstance(v, bool) for v in present) and len(present) == len(values):
         return np.asarray(values, dtype=bool)
@@ -432,9 +434,12 @@ def _stack(values: List[Any]) -> np.ndarray:
 
 
 def _scan_mcap(path: PathLike) -> Tuple[Dict[str, Dict[str, List[Any]]], Dict[str, Dict[str, Any]]]:
+    from . import _cdr
+
     make_reader = _mcap_reader()
-    fields: Dict[str, Dict[str, List[Any]]] = {}
+    fields: Dict[str, Dict[str, Any]] = {}
     schemas: Dict[str, Dict[str, Any]] = {}
+    cdr_payloads: Dict[str, List[bytes]] = {}
     with open(os.fspath(path), "rb") as f:
         reader = make_reader(f)
         for schema, channel, message in reader.iter_messages(log_time_order=True):
@@ -444,6 +449,8 @@ def _scan_mcap(path: PathLike) -> Tuple[Dict[str, Dict[str, List[Any]]], Dict[st
                 schema_doc: Any = None
                 if schema is not None and schema.encoding == "jsonschema" and schema.data:
                     schema_doc = json.loads(schema.data)
+                elif schema is not None and schema.encoding == "ros2msg":
+                    schema_doc = bytes(schema.data).decode("utf-8")
                 info = {
                     "name": schema.name if schema is not None else "",
                     "encoding": schema.encoding if schema is not None else "",
@@ -454,6 +461,9 @@ def _scan_mcap(path: PathLike) -> Tuple[Dict[str, Dict[str, List[Any]]], Dict[st
                 schemas[topic] = info
                 fields[topic] = {}
             info["message_count"] += 1
+            if channel.message_encoding == "cdr" and info["encoding"] == "ros2msg":
+                cdr_payloads.setdefault(topic, []).append(bytes(message.data))
+                continue
             if channel.message_encoding != "json":
                 continue
             msg = json.loads(message.data)
@@ -467,11 +477,15 @@ def _scan_mcap(path: PathLike) -> Tuple[Dict[str, Dict[str, List[Any]]], Dict[st
             for key, col in cols.items():
                 if len(col) < n + 1:
                     col.append(None)
+    for topic, payloads in cdr_payloads.items():
+        cols = _cdr.decode_channel(schemas[topic]["schema"], payloads)
+        if cols is not None:
+            fields[topic] = cols
     return fields, schemas
 
 
 def read_mcap(path: PathLike) -> Dict[str, Dict[str, np.ndarray]]:
-    """Read a run's MCAP log (JSON messages) into numpy arrays.
+    """Read a run's MCAP log (JSON or CDR messages) into numpy arrays.
 
     Parameters
     ----------
@@ -484,9 +498,10 @@ def read_mcap(path: PathLike) -> Dict[str, Dict[str, np.ndarray]]:
         ``{topic: {field: numpy.ndarray}}`` with one row per message in log-time order:
         scalars stack to shape (n,), vectors to (n, 3), quaternions and the CMG arrays of
         ``/cmg/state`` (``beta_rad``, ``rate_cmd_rad_s``, ...) to (n, 4); booleans
-        are ``bool``, integers ``int64``, numbers ``float64`` (logged ``null`` → NaN).
-        Channels whose messages are not JSON appear with no fields. Use
-        :func:`mcap_schemas` for the schema of each topic.
+        are ``bool``, integers ``int64``, numbers ``float64`` (logged ``null`` → NaN;
+        CDR logs keep NaN as it is). CDR channels (``simulation.log_encoding = "cdr"``)
+        are decoded by their flat ``ros2msg`` schema. Channels in any other encoding
+        appear with no fields. Use :func:`mcap_schemas` for the schema of each topic.
 
     Raises
     ------
@@ -508,9 +523,10 @@ def mcap_schemas(path: PathLike) -> Dict[str, Dict[str, Any]]:
     Returns
     -------
     dict
-        ``{topic: {"name": str, "encoding": str, "schema": dict or None,
+        ``{topic: {"name": str, "encoding": str, "schema": dict, str or None,
         "message_encoding": str, "message_count": int}}``; ``encoding`` is
-        ``"jsonschema"`` for the run logs and ``schema`` the parsed JSON Schema.
+        ``"jsonschema"`` for JSON logs (``schema`` the parsed JSON Schema) and
+        ``"ros2msg"`` for CDR logs (``schema`` the ``.msg`` text).
     """
     _, schemas = _scan_mcap(path)
     return schemas

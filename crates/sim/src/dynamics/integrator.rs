@@ -41,6 +41,22 @@ pub fn rk4_step_trig(
     h_s: f64,
     cache: &mut IncrementCache,
 ) -> (RigidState, Option<GimbalTrig>) {
+    let mut out = *x;
+    let end = rk4_step_trig_in_place(body, &mut out, trig0, loads, h_s, cache);
+    (out, end)
+}
+
+/// [`rk4_step_trig`] on the state in place: `x` becomes the state one step later, and the
+/// end-of-step trig is returned. The same arithmetic; it only spares the loop the copies
+/// of the state (200 bytes) in and out of the step.
+pub fn rk4_step_trig_in_place(
+    body: &RigidBody,
+    x: &mut RigidState,
+    trig0: Option<&GimbalTrig>,
+    loads: &Loads,
+    h_s: f64,
+    cache: &mut IncrementCache,
+) -> Option<GimbalTrig> {
     // Held rates (no servo lag): constant over the step, evaluated once; the stage trig
     // comes by angle addition.
     let held = match (&body.cmg, trig0) {
@@ -59,9 +75,10 @@ pub fn rk4_step_trig(
     let k2 = body.derivative_rates(&x.add_scaled(&k1, 0.5 * h_s), loads, t_half, rates);
     let k3 = body.derivative_rates(&x.add_scaled(&k2, 0.5 * h_s), loads, t_half, rates);
     let k4 = body.derivative_rates(&x.add_scaled(&k3, h_s), loads, t_full, rates);
-    let mut out = x.rk4_update([&k1, &k2, &k3, &k4], h_s);
-    out.q_body_eci = quat_normalize(&out.q_body_eci).unwrap_or(x.q_body_eci);
-    (out, held.map(|(_, _, end)| end))
+    let q0 = x.q_body_eci;
+    *x = x.rk4_update([&k1, &k2, &k3, &k4], h_s);
+    x.q_body_eci = quat_normalize(&x.q_body_eci).unwrap_or(q0);
+    held.map(|(_, _, end)| end)
 }
 
 /// Steps after which a chain of end-of-step gimbal trig (see [`rk4_step_trig`]) is

@@ -1,11 +1,12 @@
-//! MCAP writer for simulation runs: JSON messages described by JSON Schemas, in
-//! zstd-compressed chunks, which is what Foxglove reads without any extension.
+//! MCAP writer for simulation runs, in zstd-compressed chunks: JSON messages described by
+//! JSON Schemas, or CDR messages described by ROS 2 `.msg` definitions (see
+//! [`MessageEncoding`]); Foxglove reads both without any extension.
 //!
-//! Threads. [`McapLog::write`] only serializes the message to JSON into a batch buffer; a
+//! Threads. [`McapLog::write`] only encodes the message into a batch buffer; a
 //! dedicated thread ([`super::writer_thread`]) owns the `mcap::Writer` and does the
 //! chunking, zstd compression, indexing and I/O, in the order the messages were written
 //! (the file's bytes are the same as with a single thread). [`McapLog::write_deferred`]
-//! leaves even the JSON formatting to that thread. A batch is handed over every 32 KiB of
+//! leaves even the encoding to that thread. A batch is handed over every 32 KiB of
 //! serialized messages or 256 messages, with at most two batches queued: memory stays
 //! bounded and the simulation only waits if the writer falls behind.
 //!
@@ -22,32 +23,31 @@
 //! boundary (as after `flush()`) ends cleanly instead. `mcap::Summary::read` fails with
 //! `McapError::BadMagic`, so indexed reads need the file rewritten first (`mcap recover`).
 //! `flush()` waits for the writer thread and hands the bytes to the OS but does not `fsync`;
-//! `finish()` does.
+//! `finish()` does. While the run goes, a third thread `fdatasync`s the file every
+//! 256 KiB it grows ([`super::early_sync`]), so the final `fsync` is short.
 //!
 //! An early return through `?` or a panic that unwinds still drops the [`McapLog`], and the
 //! drop finishes the file (summary, footer), so those paths leave a complete, indexed file.
 //! A write error met by the thread is returned by a later `write` (when the next batch is
 //! handed over), by `flush` or by `finish`.
 //!
-//! Non-finite `f64` values are serialized by `serde_json` as `null`.
+//! Non-finite `f64` values are serialized by `serde_json` as `null`; CDR keeps them as they are.
 use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
-use serde_json::{Map, Value, json};
+use serde_json::Value;
 
 use mcap::records::MessageHeader;
 
+pub use super::encoding::{EncodeError, MessageEncoding};
+pub use super::field_schema::{FieldKind, json_schema_for_f64_fields};
+use super::field_schema::{cdr_fixed_len, ros2msg_for_fields, ros2msg_schema_name};
 use super::writer_thread::{Batch, FileWriter, ThreadError, WriterThread, begin_entry, patch_len};
 
 /// Target uncompressed size of a chunk: a chunk is closed once it holds more than this.
 /// At most about this much logged data is lost if the process is killed hard.
 pub const CHUNK_SIZE: u64 = 256 * 1024;
-
-/// The schema encoding of every channel (Foxglove reads JSON Schema natively).
-pub const SCHEMA_ENCODING: &str = "jsonschema";
-/// The message encoding of every channel.
-pub const MESSAGE_ENCODING: &str = "json";
 
 /// A channel of an open [`McapLog`] (the MCAP channel id).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -80,15 +80,34 @@ pub enum LogError {
         #[source]
         source: mcap::McapError,
     },
-    /// A message or schema could not be serialized to JSON.
-    #[error("MCAP log {}: serializing {what} for topic `{topic}` to JSON: {source}", path.display())]
-    Json {
+    /// A message or schema could not be encoded.
+    #[error("MCAP log {}: encoding the {what} of topic `{topic}`: {source}", path.display())]
+    Encode {
         path: PathBuf,
         topic: String,
         /// "message" or "schema".
         what: &'static str,
         #[source]
-        source: serde_json::Error,
+        source: EncodeError,
+    },
+    /// A CDR message whose length is not the one its `.msg` schema gives: the message
+    /// struct and the field list of its channel disagree.
+    #[error(
+        "MCAP log {}: a CDR message of topic `{topic}` has {got} bytes, its schema gives {expected}: the message type and the channel's field list disagree",
+        path.display()
+    )]
+    SchemaMismatch {
+        path: PathBuf,
+        topic: String,
+        expected: usize,
+        got: usize,
+    },
+    /// A channel that the log's encoding cannot carry (e.g. a JSON Schema on a CDR log).
+    #[error("MCAP log {}: topic `{topic}`: {why}", path.display())]
+    Unsupported {
+        path: PathBuf,
+        topic: String,
+        why: &'static str,
     },
     /// A [`ChannelId`] that this log did not hand out.
     #[error("MCAP log {}: unknown channel id {id}", path.display())]
@@ -98,6 +117,10 @@ pub enum LogError {
 struct ChannelState {
     topic: String,
     next_sequence: u32,
+    /// CDR logs: the length every message must have (`None`: not fixed, not checked).
+    cdr_len: Option<usize>,
+    /// The first message was encoded on the caller's thread and its length checked.
+    checked: bool,
 }
 
 /// An MCAP file being written. Call [`finish`](Self::finish) at the end of a run; if the
@@ -111,12 +134,18 @@ pub struct McapLog {
     messages: u64,
     /// The batch being filled (see [`super::writer_thread`]).
     batch: Batch,
+    encoding: MessageEncoding,
 }
 
 impl McapLog {
     /// Creates (truncating) the file at `path`, and its parent directory if needed, and
-    /// writes the MCAP header.
+    /// writes the MCAP header. Messages are JSON.
     pub fn create(path: &Path) -> Result<Self, LogError> {
+        Self::create_with(path, MessageEncoding::Json)
+    }
+
+    /// Like [`create`](Self::create), with messages in `encoding`.
+    pub fn create_with(path: &Path, encoding: MessageEncoding) -> Result<Self, LogError> {
         let io_err = |what, source| LogError::Io {
             path: path.to_path_buf(),
             what,
@@ -126,6 +155,8 @@ impl McapLog {
             std::fs::create_dir_all(dir).map_err(|e| io_err("creating its directory", e))?;
         }
         let file = File::create(path).map_err(|e| io_err("creating the file", e))?;
+        // A second handle for the early syncs; without one the log only syncs at the end.
+        let sync_file = file.try_clone().ok();
         let options = mcap::WriteOptions::new()
             .compression(Some(mcap::Compression::Zstd))
             .chunk_size(Some(CHUNK_SIZE))
@@ -144,15 +175,21 @@ impl McapLog {
         let writer = options
             .create(BufWriter::new(file))
             .map_err(|e| mcap_err(path, "writing the header", e))?;
-        let thread =
-            WriterThread::spawn(writer).map_err(|e| io_err("starting the writer thread", e))?;
+        let thread = WriterThread::spawn(writer, encoding, sync_file)
+            .map_err(|e| io_err("starting the writer thread", e))?;
         Ok(Self {
             thread: Some(thread),
             path: path.to_path_buf(),
             channels: Vec::new(),
             messages: 0,
             batch: Batch::new(),
+            encoding,
         })
+    }
+
+    /// The message encoding of every channel.
+    pub fn encoding(&self) -> MessageEncoding {
+        self.encoding
     }
 
     /// The file being written.
@@ -165,28 +202,82 @@ impl McapLog {
         self.messages
     }
 
+    /// Adds a channel on `topic` whose messages are flat structs with these `fields`, in
+    /// the log's encoding: described by [`json_schema_for_f64_fields`] (JSON, schema name
+    /// `title`) or by a ROS 2 `.msg` definition (CDR, schema name `pkg/msg/Name` from
+    /// `title` = `pkg.Name`). On a CDR log a string field is refused, and every message must
+    /// have the length the fields give ([`LogError::SchemaMismatch`] otherwise). Adding the
+    /// same topic and fields again returns the same channel.
+    pub fn add_fields_channel(
+        &mut self,
+        topic: &str,
+        title: &str,
+        fields: &[(&str, FieldKind)],
+    ) -> Result<ChannelId, LogError> {
+        match self.encoding {
+            MessageEncoding::Json => {
+                self.add_json_channel(topic, title, &json_schema_for_f64_fields(title, fields))
+            }
+            MessageEncoding::Cdr => {
+                let len = cdr_fixed_len(fields).ok_or_else(|| LogError::Unsupported {
+                    path: self.path.clone(),
+                    topic: topic.to_owned(),
+                    why: "string fields are not logged in CDR (use log_encoding = \"json\")",
+                })?;
+                let schema = ros2msg_for_fields(title, fields).into_bytes();
+                self.register(topic, &ros2msg_schema_name(title), schema, Some(len))
+            }
+        }
+    }
+
     /// Adds a channel on `topic` whose messages are JSON objects described by `json_schema`
-    /// (see [`json_schema_for_f64_fields`]). Adding the same topic and schema again returns
-    /// the same channel.
+    /// (see [`json_schema_for_f64_fields`]); JSON logs only. Adding the same topic and
+    /// schema again returns the same channel.
     pub fn add_channel(
         &mut self,
         topic: &str,
         schema_name: &str,
         json_schema: &Value,
     ) -> Result<ChannelId, LogError> {
-        let schema = serde_json::to_vec(json_schema).map_err(|source| LogError::Json {
+        if self.encoding != MessageEncoding::Json {
+            return Err(LogError::Unsupported {
+                path: self.path.clone(),
+                topic: topic.to_owned(),
+                why: "a JSON Schema channel on a CDR log (use add_fields_channel)",
+            });
+        }
+        self.add_json_channel(topic, schema_name, json_schema)
+    }
+
+    fn add_json_channel(
+        &mut self,
+        topic: &str,
+        schema_name: &str,
+        json_schema: &Value,
+    ) -> Result<ChannelId, LogError> {
+        let schema = serde_json::to_vec(json_schema).map_err(|e| LogError::Encode {
             path: self.path.clone(),
             topic: topic.to_owned(),
             what: "schema",
-            source,
+            source: e.into(),
         })?;
+        self.register(topic, schema_name, schema, None)
+    }
+
+    fn register(
+        &mut self,
+        topic: &str,
+        schema_name: &str,
+        schema: Vec<u8>,
+        cdr_len: Option<usize>,
+    ) -> Result<ChannelId, LogError> {
         let id = thread_mut(&mut self.thread, &self.path)?
             .add_channel(
                 schema_name,
-                SCHEMA_ENCODING,
+                self.encoding.schema_encoding(),
                 schema,
                 topic,
-                MESSAGE_ENCODING,
+                self.encoding.message_encoding(),
             )
             .map_err(|e| thread_err(&self.path, "adding a channel", e))?;
         let index = usize::from(id);
@@ -197,12 +288,14 @@ impl McapLog {
         self.channels[index].get_or_insert_with(|| ChannelState {
             topic: topic.to_owned(),
             next_sequence: 0,
+            cdr_len,
+            checked: cdr_len.is_none(),
         });
         Ok(ChannelId(id))
     }
 
-    /// Writes `msg` as JSON on channel `ch` at `log_time_ns` (also its publish time). Each
-    /// channel numbers its messages 0, 1, 2, … in the MCAP `sequence` field.
+    /// Writes `msg` in the log's encoding on channel `ch` at `log_time_ns` (also its publish
+    /// time). Each channel numbers its messages 0, 1, 2, … in the MCAP `sequence` field.
     pub fn write<T: serde::Serialize>(
         &mut self,
         ch: ChannelId,
@@ -212,25 +305,38 @@ impl McapLog {
         let state = channel_state(&mut self.channels, &self.path, ch)?;
         let buf = &mut self.batch.bytes;
         let start = begin_entry(buf, ch.0, state.next_sequence, log_time_ns);
-        if let Err(source) = serde_json::to_writer(&mut *buf, msg) {
+        if let Err(source) = self.encoding.encode(buf, msg) {
             buf.truncate(start);
-            return Err(LogError::Json {
+            return Err(LogError::Encode {
                 path: self.path.clone(),
                 topic: state.topic.clone(),
                 what: "message",
                 source,
             });
         }
+        let got = buf.len() - start - super::writer_thread::ENTRY_HEADER;
+        if let Some(expected) = state.cdr_len.filter(|&n| n != got) {
+            buf.truncate(start);
+            return Err(LogError::SchemaMismatch {
+                path: self.path.clone(),
+                topic: state.topic.clone(),
+                expected,
+                got,
+            });
+        }
+        state.checked = true;
         patch_len(buf, start);
         self.batch.order.push(0);
         state.next_sequence = state.next_sequence.wrapping_add(1);
         self.message_queued()
     }
 
-    /// Like [`write`](Self::write), but the message is copied and serialized to JSON by the
-    /// writer thread (same bytes in the file), which takes the formatting off the caller's
-    /// thread. For the plain message structs of a run (`Copy`: numbers, arrays, flags), whose
-    /// serialization cannot fail; an error would come back from a later call.
+    /// Like [`write`](Self::write), but the message is copied and encoded by the writer
+    /// thread (same bytes in the file), which takes the formatting off the caller's thread.
+    /// For the plain message structs of a run (`Copy`: numbers, arrays, flags), whose
+    /// encoding cannot fail; an error would come back from a later call. The first message
+    /// of each CDR channel is encoded here, so that a struct that disagrees with its
+    /// channel's fields is refused at once ([`LogError::SchemaMismatch`]).
     pub fn write_deferred<T: serde::Serialize + Copy + Send + 'static>(
         &mut self,
         ch: ChannelId,
@@ -238,6 +344,9 @@ impl McapLog {
         msg: &T,
     ) -> Result<(), LogError> {
         let state = channel_state(&mut self.channels, &self.path, ch)?;
+        if !state.checked {
+            return self.write(ch, log_time_ns, msg);
+        }
         let header = MessageHeader {
             channel_id: ch.0,
             sequence: state.next_sequence,
@@ -372,67 +481,6 @@ fn finished_err(path: &Path) -> LogError {
     }
 }
 
-/// The JSON type of one message field.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum FieldKind {
-    /// `f64`
-    Scalar,
-    /// `[f64; 3]`
-    Vec3,
-    /// `[f64; 4]`, a quaternion, scalar first.
-    Quat,
-    /// `[f64; N]`
-    Array(usize),
-    /// Any integer type.
-    Integer,
-    /// `bool`
-    Bool,
-    /// `String` / `&str` / a unit-variant enum serialized as its name.
-    Text,
-}
-
-fn number_array(n: usize) -> Map<String, Value> {
-    let mut m = Map::new();
-    m.insert("type".into(), json!("array"));
-    m.insert("items".into(), json!({ "type": "number" }));
-    m.insert("minItems".into(), json!(n));
-    m.insert("maxItems".into(), json!(n));
-    m
-}
-
-/// A draft-07 JSON Schema for a flat JSON object with the given fields (all required), for
-/// message structs made of `f64`, `[f64; N]`, integers, `bool` and strings.
-pub fn json_schema_for_f64_fields(title: &str, fields: &[(&str, FieldKind)]) -> Value {
-    let mut properties = Map::new();
-    for &(name, kind) in fields {
-        let prop = match kind {
-            FieldKind::Scalar => json!({ "type": "number" }),
-            FieldKind::Vec3 => Value::Object(number_array(3)),
-            FieldKind::Quat => {
-                let mut m = number_array(4);
-                m.insert(
-                    "description".into(),
-                    json!("quaternion, scalar first (q0, q1, q2, q3)"),
-                );
-                Value::Object(m)
-            }
-            FieldKind::Array(n) => Value::Object(number_array(n)),
-            FieldKind::Integer => json!({ "type": "integer" }),
-            FieldKind::Bool => json!({ "type": "boolean" }),
-            FieldKind::Text => json!({ "type": "string" }),
-        };
-        properties.insert(name.to_owned(), prop);
-    }
-    let required: Vec<Value> = fields.iter().map(|&(name, _)| json!(name)).collect();
-    json!({
-        "$schema": "http://json-schema.org/draft-07/schema#",
-        "title": title,
-        "type": "object",
-        "properties": properties,
-        "required": required,
-    })
-}
-
 /// The open channel `ch`, or [`LogError::UnknownChannel`].
 fn channel_state<'a>(
     channels: &'a mut [Option<ChannelState>],
@@ -453,6 +501,7 @@ mod tests {
     use super::*;
     use mcap::read::Options;
     use serde::Serialize;
+    use serde_json::json;
     use std::sync::atomic::{AtomicU32, Ordering};
 
     #[derive(Clone, Copy, Serialize)]
@@ -511,7 +560,7 @@ mod tests {
                 ("u", FieldKind::Vec3),
                 ("mode", FieldKind::Text),
                 ("sat", FieldKind::Bool),
-                ("k", FieldKind::Integer),
+                ("k", FieldKind::U32),
             ],
         )
     }
@@ -854,7 +903,7 @@ mod tests {
         // A map with non-string keys cannot be JSON.
         let bad: std::collections::HashMap<(u8, u8), u8> = [((1, 2), 3)].into();
         let e = log.write(a, 0, &bad).unwrap_err();
-        assert!(matches!(e, LogError::Json { .. }));
+        assert!(matches!(e, LogError::Encode { .. }));
         let text = e.to_string();
         assert!(
             text.contains("errors.mcap") && text.contains("`/a`"),
@@ -877,37 +926,5 @@ mod tests {
         let e = McapLog::create(dir).err().unwrap();
         assert!(matches!(e, LogError::Io { .. }));
         assert!(e.to_string().contains("a/b"), "{e}");
-    }
-
-    #[test]
-    fn schema_shape() {
-        let s = json_schema_for_f64_fields(
-            "T",
-            &[
-                ("x", FieldKind::Scalar),
-                ("v", FieldKind::Vec3),
-                ("q", FieldKind::Quat),
-                ("m", FieldKind::Array(9)),
-                ("n", FieldKind::Integer),
-                ("b", FieldKind::Bool),
-                ("s", FieldKind::Text),
-            ],
-        );
-        assert_eq!(s["$schema"], "http://json-schema.org/draft-07/schema#");
-        assert_eq!(s["title"], "T");
-        assert_eq!(s["type"], "object");
-        let p = &s["properties"];
-        assert_eq!(p["x"], json!({ "type": "number" }));
-        assert_eq!(
-            p["v"],
-            json!({ "type": "array", "items": { "type": "number" }, "minItems": 3, "maxItems": 3 })
-        );
-        assert_eq!(p["q"]["minItems"], 4);
-        assert_eq!(p["q"]["maxItems"], 4);
-        assert_eq!(p["m"]["maxItems"], 9);
-        assert_eq!(p["n"], json!({ "type": "integer" }));
-        assert_eq!(p["b"], json!({ "type": "boolean" }));
-        assert_eq!(p["s"], json!({ "type": "string" }));
-        assert_eq!(s["required"], json!(["x", "v", "q", "m", "n", "b", "s"]));
     }
 }

@@ -1,14 +1,14 @@
 //! The thread that owns the `mcap::Writer` of an [`McapLog`](super::mcap_log::McapLog):
-//! it takes batches of already-serialized messages and does the chunking, zstd compression,
-//! indexing and file I/O, so that the simulation loop only formats JSON into a buffer.
+//! it takes batches of already-encoded messages and does the chunking, zstd compression,
+//! indexing and file I/O, so that the simulation loop only encodes into a buffer.
 //!
 //! A [`Batch`] holds messages two ways: already serialized (`bytes`, little endian, one
 //! entry per message back to back: `channel u16 | sequence u32 | log_time u64 | len u32 |
 //! len bytes of message data`), or as the message values themselves, one queue per message
-//! type, serialized to JSON here (so the simulation loop only copies a small struct). `order`
-//! interleaves the two in the order the messages were written. The writer receives exactly
-//! the calls a single-threaded log would make, in the same order, with the same JSON bytes,
-//! so the file does not depend on the thread.
+//! type, encoded here in the log's [`MessageEncoding`] (so the simulation loop only copies a
+//! small struct). `order` interleaves the two in the order the messages were written. The
+//! writer receives exactly the calls a single-threaded log would make, in the same order,
+//! with the same bytes, so the file does not depend on the thread.
 use std::any::{Any, TypeId};
 use std::collections::BTreeMap;
 use std::fs::File;
@@ -18,6 +18,9 @@ use std::thread::JoinHandle;
 
 use mcap::McapError;
 use mcap::records::MessageHeader;
+
+use super::early_sync::EarlySync;
+use super::encoding::MessageEncoding;
 
 /// The file writer the thread owns.
 pub(crate) type FileWriter = mcap::Writer<BufWriter<File>>;
@@ -35,12 +38,13 @@ pub(crate) trait DeferredQueue: Send {
     /// `TypeId` of the message type.
     fn message_type(&self) -> TypeId;
     fn as_any_mut(&mut self) -> &mut dyn Any;
-    /// Serializes message `i` into `scratch` and writes it.
+    /// Encodes message `i` into `scratch` and writes it.
     fn write_at(
         &self,
         i: usize,
         writer: &mut FileWriter,
         scratch: &mut Vec<u8>,
+        encoding: MessageEncoding,
     ) -> Result<(), McapError>;
     fn clear(&mut self);
 }
@@ -62,6 +66,7 @@ impl<T: serde::Serialize + Send + 'static> DeferredQueue for Queue<T> {
         i: usize,
         writer: &mut FileWriter,
         scratch: &mut Vec<u8>,
+        encoding: MessageEncoding,
     ) -> Result<(), McapError> {
         let Some((header, msg)) = self.items.get(i) else {
             return Err(McapError::Io(std::io::Error::other(
@@ -69,7 +74,9 @@ impl<T: serde::Serialize + Send + 'static> DeferredQueue for Queue<T> {
             )));
         };
         scratch.clear();
-        serde_json::to_writer(&mut *scratch, msg).map_err(|e| McapError::Io(e.into()))?;
+        encoding
+            .encode(scratch, msg)
+            .map_err(|e| McapError::Io(std::io::Error::other(e)))?;
         writer.write_to_known_channel(header, scratch)
     }
     fn clear(&mut self) {
@@ -182,13 +189,20 @@ impl From<McapError> for ThreadError {
 }
 
 impl WriterThread {
-    /// Starts the thread with `writer` (its header already written).
-    pub(crate) fn spawn(writer: FileWriter) -> std::io::Result<Self> {
+    /// Starts the thread with `writer` (its header already written); deferred messages are
+    /// encoded in `encoding`. With `sync_file` (a handle of the same file) the file is
+    /// synced early as it grows ([`EarlySync`]).
+    pub(crate) fn spawn(
+        writer: FileWriter,
+        encoding: MessageEncoding,
+        sync_file: Option<File>,
+    ) -> std::io::Result<Self> {
         let (tx, rx) = sync_channel::<Request>(QUEUE);
         let (back_tx, back) = sync_channel(QUEUE + 2);
+        let early = sync_file.map(EarlySync::spawn).transpose()?;
         let handle = std::thread::Builder::new()
             .name("mcap-writer".into())
-            .spawn(move || serve(writer, &rx, &back_tx))?;
+            .spawn(move || serve(writer, encoding, early, &rx, &back_tx))?;
         Ok(Self {
             tx: Some(tx),
             back,
@@ -263,9 +277,12 @@ impl Drop for WriterThread {
 }
 
 /// The thread's loop: serves requests until the sender is dropped. After a write error it
-/// keeps answering (with that error) but writes nothing more.
+/// keeps answering (with that error) but writes nothing more. `early` (dropped, and its
+/// thread joined, before the writer is handed back) syncs the file as it grows.
 fn serve(
     mut writer: FileWriter,
+    encoding: MessageEncoding,
+    mut early: Option<EarlySync>,
     rx: &Receiver<Request>,
     back: &SyncSender<Result<Batch, McapError>>,
 ) -> Result<FileWriter, McapError> {
@@ -301,11 +318,15 @@ fn serve(
             }
             Request::Batch(mut batch) => {
                 if failed.is_none()
-                    && let Err(e) = write_batch(&mut writer, &batch, &mut scratch, &mut cursors)
+                    && let Err(e) =
+                        write_batch(&mut writer, &batch, &mut scratch, &mut cursors, encoding)
                 {
                     failed = Some(e.to_string());
                     let _ = back.try_send(Err(e));
                     continue;
+                }
+                if let Some(e) = early.as_mut() {
+                    e.written();
                 }
                 batch.clear();
                 // Recycled if the main side wants it; dropped if the queue is full.
@@ -320,6 +341,7 @@ fn serve(
             }
         }
     }
+    drop(early);
     match failed {
         Some(_) => Err(failure(&failed)),
         None => Ok(writer),
@@ -331,6 +353,7 @@ fn write_batch(
     batch: &Batch,
     scratch: &mut Vec<u8>,
     cursors: &mut Vec<usize>,
+    encoding: MessageEncoding,
 ) -> Result<(), McapError> {
     cursors.clear();
     cursors.resize(batch.queues.len(), 0);
@@ -343,7 +366,7 @@ fn write_batch(
             let (Some(q), Some(i)) = (batch.queues.get(k), cursors.get_mut(k)) else {
                 return Err(McapError::Io(std::io::Error::other("bad batch order")));
             };
-            q.write_at(*i, writer, scratch)?;
+            q.write_at(*i, writer, scratch, encoding)?;
             *i += 1;
         }
     }

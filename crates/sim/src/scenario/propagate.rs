@@ -1,6 +1,6 @@
 //! Propagation of one minor frame with the integration split at every on/off edge.
 use crate::dynamics::gimbal_trig::IncrementCache;
-use crate::dynamics::{Loads, RigidBody, RigidState, TrigChain, rk4_step_trig};
+use crate::dynamics::{Loads, RigidBody, RigidState, TrigChain, rk4_step_trig_in_place};
 use crate::env::magnetic_dipole::dipole_field_eci_t;
 use crate::hardware::magnetorquer::Magnetorquers;
 use crate::hardware::thruster_bank::ThrusterBank;
@@ -14,14 +14,15 @@ pub struct Pulses {
 }
 
 /// Integrates `[t, t + T_q)` with RK4 steps of at most `h`, stopping exactly at every
-/// thruster and magnetorquer window edge; loads are constant inside each segment.
-/// `trig`: the gimbal trig carried from step to step ([`TrigChain`], at `x0` on entry, at
-/// the returned state on return). `cache` carries the stage increments across frames (see
+/// thruster and magnetorquer window edge; loads are constant inside each segment. `x`
+/// goes from the state at `t` to the state at `t + T_q` in place.
+/// `trig`: the gimbal trig carried from step to step ([`TrigChain`], at `x` on entry and
+/// on return). `cache` carries the stage increments across frames (see
 /// [`IncrementCache`]).
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn propagate_frame(
     body: &RigidBody,
-    x0: &RigidState,
+    x: &mut RigidState,
     trig: &mut TrigChain,
     cache: &mut IncrementCache,
     base: &Loads,
@@ -30,11 +31,12 @@ pub(crate) fn propagate_frame(
     t_q_s: f64,
     h_max_s: f64,
     epoch_unix_s: f64,
-) -> RigidState {
+) {
     let t_end = t_s + t_q_s;
     if pulses.thrusters.is_none() && pulses.magnetorquers.is_none() {
         // No on/off actuators: one segment, the frame itself, with the base loads.
-        return integrate_segment(body, x0, trig, cache, base, t_end - t_s, h_max_s);
+        integrate_segment(body, x, trig, cache, base, t_end - t_s, h_max_s);
+        return;
     }
     // At most 2 edges per thruster and per magnetorquer axis, plus the frame end: no heap.
     let mut cuts = [0.0_f64; 2 * 8 + 2 * 3 + 1];
@@ -52,7 +54,6 @@ pub(crate) fn propagate_frame(
     }
     let cuts = &mut cuts[..n_cuts];
     cuts.sort_by(f64::total_cmp);
-    let mut x = *x0;
     let mut t0 = t_s;
     for &te in cuts.iter() {
         let seg = te - t0;
@@ -73,30 +74,27 @@ pub(crate) fn propagate_frame(
             let b_body = dcm_from_quat(&x.q_body_eci) * b_eci;
             loads.torque_ext_body_nm += m.torque_at(mid, &b_body);
         }
-        x = integrate_segment(body, &x, trig, cache, &loads, seg, h_max_s);
+        integrate_segment(body, x, trig, cache, &loads, seg, h_max_s);
         t0 = te;
     }
-    x
 }
 
-/// `seg` seconds under constant `loads`, in equal RK4 steps of at most `h_max_s`.
+/// `seg` seconds under constant `loads`, in equal RK4 steps of at most `h_max_s`, on `x`
+/// in place.
 fn integrate_segment(
     body: &RigidBody,
-    x0: &RigidState,
+    x: &mut RigidState,
     trig: &mut TrigChain,
     cache: &mut IncrementCache,
     loads: &Loads,
     seg: f64,
     h_max_s: f64,
-) -> RigidState {
+) {
     let n = (seg / h_max_s - 1e-9).ceil().max(1.0);
     let step = seg / n;
-    let mut x = *x0;
     for _ in 0..n as u64 {
-        let t0 = trig.current(body, &x);
-        let (next, end) = rk4_step_trig(body, &x, t0.as_ref(), loads, step, cache);
-        x = next;
+        let t0 = trig.current(body, x);
+        let end = rk4_step_trig_in_place(body, x, t0.as_ref(), loads, step, cache);
         trig.advance(end);
     }
-    x
 }

@@ -307,7 +307,8 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
                 path: dir.clone(),
                 source: e,
             })?;
-            let mut log = McapLog::create(&dir.join("run.mcap"))?;
+            let mut log =
+                McapLog::create_with(&dir.join("run.mcap"), s.simulation.log_encoding.into())?;
             let ch = Channels::register(
                 &mut log,
                 s.simulation.log_topics.as_deref(),
@@ -655,9 +656,9 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
             p(frame as f64 / n_frames as f64);
         }
 
-        x = propagate_frame(
+        propagate_frame(
             &body,
-            &x,
+            &mut x,
             &mut trig_chain,
             &mut increments,
             &out.loads,

@@ -90,6 +90,30 @@ pub struct Simulation {
     /// MCAP topics to log (default: all of them; see `topics::ALL_TOPICS`).
     #[serde(default)]
     pub log_topics: Option<Vec<String>>,
+    /// Message encoding of the MCAP log: `"json"` (default) or `"cdr"`.
+    #[serde(default)]
+    pub log_encoding: LogEncoding,
+}
+
+/// Message encoding of a run's MCAP log (see `log::encoding::MessageEncoding`).
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum LogEncoding {
+    /// JSON messages with JSON Schemas: readable as text, about twice the bytes.
+    #[default]
+    Json,
+    /// Binary CDR messages with ROS 2 `.msg` schemas (as in ROS 2 bags): numbers bit for
+    /// bit, NaN included; the writer thread's work is about halved.
+    Cdr,
+}
+
+impl From<LogEncoding> for crate::log::encoding::MessageEncoding {
+    fn from(e: LogEncoding) -> Self {
+        match e {
+            LogEncoding::Json => Self::Json,
+            LogEncoding::Cdr => Self::Cdr,
+        }
+    }
 }
 
 fn default_dt() -> f64 {

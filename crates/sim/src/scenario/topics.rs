@@ -1,6 +1,6 @@
 //! MCAP topics of an attitude run: one flat JSON message type per channel, each with a
 //! JSON schema (readable by Foxglove and by the Python `mcap` package).
-use crate::log::mcap_log::{ChannelId, FieldKind, LogError, McapLog, json_schema_for_f64_fields};
+use crate::log::mcap_log::{ChannelId, FieldKind, LogError, McapLog};
 use serde::Serialize;
 
 /// `/truth/state`: the simulated world.
@@ -181,11 +181,12 @@ impl Channels {
         has_thrusters: bool,
         has_magnetorquers: bool,
     ) -> Result<Self, LogError> {
-        use FieldKind::{Array, Bool, Integer, Quat, Scalar, Vec3};
+        use FieldKind::{Array, Bool, Quat, Scalar, U8, U16, U64, Vec3};
         let want = |t: &str| topics.is_none_or(|l| l.iter().any(|x| x == t));
         let mut ch = Channels::default();
         if want("/truth/state") {
-            let schema = json_schema_for_f64_fields(
+            ch.truth = Some(log.add_fields_channel(
+                "/truth/state",
                 "gnc.TruthState",
                 &[
                     ("t_s", Scalar),
@@ -197,23 +198,22 @@ impl Channels {
                     ("att_err_euler312_arcsec", Vec3),
                     ("att_err_angle_arcsec", Scalar),
                 ],
-            );
-            ch.truth = Some(log.add_channel("/truth/state", "gnc.TruthState", &schema)?);
+            )?);
         }
         if want("/truth/attitude_error") {
-            let schema = json_schema_for_f64_fields(
+            ch.attitude_error = Some(log.add_fields_channel(
+                "/truth/attitude_error",
                 "gnc.AttitudeError",
                 &[
                     ("t_s", Scalar),
                     ("att_err_euler312_arcsec", Vec3),
                     ("att_err_angle_arcsec", Scalar),
                 ],
-            );
-            ch.attitude_error =
-                Some(log.add_channel("/truth/attitude_error", "gnc.AttitudeError", &schema)?);
+            )?);
         }
         if want("/sensor/packet") {
-            let schema = json_schema_for_f64_fields(
+            ch.sensor = Some(log.add_fields_channel(
+                "/sensor/packet",
                 "gnc.SensorPacket",
                 &[
                     ("t_s", Scalar),
@@ -223,15 +223,15 @@ impl Channels {
                     ("v_eci_m_s", Vec3),
                     ("h_body_nms", Vec3),
                 ],
-            );
-            ch.sensor = Some(log.add_channel("/sensor/packet", "gnc.SensorPacket", &schema)?);
+            )?);
         }
         if want("/fsw/telemetry") {
-            let schema = json_schema_for_f64_fields(
+            ch.fsw = Some(log.add_fields_channel(
+                "/fsw/telemetry",
                 "gnc.FswTelemetry",
                 &[
                     ("t_s", Scalar),
-                    ("frame", Integer),
+                    ("frame", U64),
                     ("control_frame", Bool),
                     ("q_err", Quat),
                     ("delta_phi_rad", Vec3),
@@ -239,13 +239,13 @@ impl Channels {
                     ("eps_f_rad", Vec3),
                     ("m_tilde_rad_s2", Vec3),
                     ("torque_required_body_nm", Vec3),
-                    ("status", Integer),
+                    ("status", U16),
                 ],
-            );
-            ch.fsw = Some(log.add_channel("/fsw/telemetry", "gnc.FswTelemetry", &schema)?);
+            )?);
         }
         if want("/actuator/state") {
-            let schema = json_schema_for_f64_fields(
+            ch.actuator = Some(log.add_fields_channel(
+                "/actuator/state",
                 "gnc.ActuatorState",
                 &[
                     ("t_s", Scalar),
@@ -253,11 +253,11 @@ impl Channels {
                     ("h_body_nms", Vec3),
                     ("limited", Bool),
                 ],
-            );
-            ch.actuator = Some(log.add_channel("/actuator/state", "gnc.ActuatorState", &schema)?);
+            )?);
         }
         if has_cmg && want("/cmg/state") {
-            let schema = json_schema_for_f64_fields(
+            ch.cmg = Some(log.add_fields_channel(
+                "/cmg/state",
                 "gnc.CmgState",
                 &[
                     ("t_s", Scalar),
@@ -271,15 +271,15 @@ impl Channels {
                     ("det_pair34", Scalar),
                     ("det_system", Scalar),
                     ("envelope_ratio", Scalar),
-                    ("health", Integer),
-                    ("failed_hw", Integer),
-                    ("failed_fsw", Integer),
+                    ("health", U16),
+                    ("failed_hw", U8),
+                    ("failed_fsw", U8),
                 ],
-            );
-            ch.cmg = Some(log.add_channel("/cmg/state", "gnc.CmgState", &schema)?);
+            )?);
         }
         if has_thrusters && want("/thrusters/command") {
-            let schema = json_schema_for_f64_fields(
+            ch.thruster_cmd = Some(log.add_fields_channel(
+                "/thrusters/command",
                 "gnc.ThrusterCommand",
                 &[
                     ("t_s", Scalar),
@@ -290,27 +290,25 @@ impl Channels {
                     ("propellant_time_s", Scalar),
                     ("residual_force_ns", Vec3),
                 ],
-            );
-            ch.thruster_cmd =
-                Some(log.add_channel("/thrusters/command", "gnc.ThrusterCommand", &schema)?);
+            )?);
         }
         if has_thrusters && want("/thrusters/state") {
-            let schema = json_schema_for_f64_fields(
+            ch.thruster_state = Some(log.add_fields_channel(
+                "/thrusters/state",
                 "gnc.ThrusterState",
                 &[
                     ("t_s", Scalar),
                     ("force_body_n", Vec3),
                     ("torque_body_nm", Vec3),
-                    ("firing", Integer),
+                    ("firing", U8),
                     ("mass_kg", Scalar),
                     ("semi_major_axis_m", Scalar),
                 ],
-            );
-            ch.thruster_state =
-                Some(log.add_channel("/thrusters/state", "gnc.ThrusterState", &schema)?);
+            )?);
         }
         if has_magnetorquers && want("/magnetic/state") {
-            let schema = json_schema_for_f64_fields(
+            ch.magnetic = Some(log.add_fields_channel(
+                "/magnetic/state",
                 "gnc.MagneticState",
                 &[
                     ("t_s", Scalar),
@@ -321,8 +319,7 @@ impl Channels {
                     ("h_at_plan_body_nms", Vec3),
                     ("on_times_s", Vec3),
                 ],
-            );
-            ch.magnetic = Some(log.add_channel("/magnetic/state", "gnc.MagneticState", &schema)?);
+            )?);
         }
         Ok(ch)
     }
