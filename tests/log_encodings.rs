@@ -4,7 +4,7 @@
 //! written from the CDR rules, not by the writer's serializer).
 mod support;
 use serde_json::Value;
-use sim::scenario::schema::LogEncoding;
+use sim::scenario::schema::{LogCompression, LogEncoding};
 use sim::scenario::{RunOptions, Scenario, load_file, run};
 use std::path::Path;
 
@@ -105,6 +105,39 @@ fn cmg_thrusters_and_magnetorquers_topics_agree() {
         900.0,
         &["/magnetic/state", "/cmg/state"],
     );
+}
+
+#[test]
+fn uncompressed_chunks_carry_the_same_messages() {
+    let read = |compression| {
+        let dir = support::temp_dir(&format!("enc-compression-{compression:?}"));
+        let mut s = scenario("eo_unloading.toml", 60.0, LogEncoding::Cdr);
+        s.simulation.log_compression = compression;
+        run(
+            &s,
+            RunOptions {
+                out_dir: Some(dir.clone()),
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let bytes = std::fs::read(dir.join("run.mcap")).unwrap();
+        let chunks: Vec<String> = mcap::Summary::read(&bytes)
+            .unwrap()
+            .unwrap()
+            .chunk_indexes
+            .iter()
+            .map(|c| c.compression.clone())
+            .collect();
+        let msgs = support::read_mcap(&dir.join("run.mcap"));
+        let _ = std::fs::remove_dir_all(&dir);
+        (chunks, msgs)
+    };
+    let (zc, z) = read(LogCompression::Zstd);
+    let (nc, n) = read(LogCompression::None);
+    assert!(!zc.is_empty() && zc.iter().all(|c| c == "zstd"), "{zc:?}");
+    assert!(!nc.is_empty() && nc.iter().all(|c| c.is_empty()), "{nc:?}");
+    assert_eq!(z, n);
 }
 
 #[test]

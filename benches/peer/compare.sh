@@ -6,7 +6,9 @@
 #   bash benches/peer/compare.sh [N]        # N pairs, default 5
 #
 # Environment: BSK_PYTHON (default /tmp/bskenv/bin/python, a venv with `bsk==2.12.1 numpy`),
-# GNC_BIN (default target/release/gnc; built with `cargo build --release` if missing).
+# GNC_BIN (default target/release/gnc; built with `cargo build --release` if missing),
+# GNC_SCENARIO (default scenarios/bench_attitude_cmg.toml; e.g. a copy with other log
+# settings).
 # RTF = 5800 s simulated / wall time of the simulation proper: Basilisk's
 # `ExecuteSimulation()`; ours `gnc run`'s summary (the run loop, the MCAP log up to its
 # fsync'ed footer; not process start-up or scenario parsing). Both also report CPU time:
@@ -17,7 +19,7 @@ cd "$(dirname "$0")/../.."
 N=${1:-5}
 BSK_PYTHON=${BSK_PYTHON:-/tmp/bskenv/bin/python}
 GNC_BIN=${GNC_BIN:-target/release/gnc}
-SCENARIO=scenarios/bench_attitude_cmg.toml
+SCENARIO=${GNC_SCENARIO:-scenarios/bench_attitude_cmg.toml}
 if [[ ! -x $BSK_PYTHON ]]; then
     echo "no Basilisk venv at $BSK_PYTHON: python3 -m venv /tmp/bskenv && /tmp/bskenv/bin/pip install bsk==2.12.1 numpy" >&2
     exit 1
@@ -27,7 +29,7 @@ OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
 
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs); load at start: $(cut -d' ' -f1-3 /proc/loadavg)"
-echo "git: $(git rev-parse --short HEAD 2>/dev/null || echo '?')$(git diff --quiet 2>/dev/null || echo ' (+ local changes)')"
+echo "git: $(git rev-parse --short HEAD 2>/dev/null || echo '?')$(git diff --quiet 2>/dev/null || echo ' (+ local changes)'); scenario: $SCENARIO"
 printf '%-4s %12s %10s   %12s %10s %10s   %8s\n' pair "bsk RTF" "bsk CPU s" "gnc RTF" "gnc wall s" "gnc CPU s" ratio
 for i in $(seq "$N"); do
     bsk_line=$("$BSK_PYTHON" benches/peer/basilisk_attitude_hold.py --repeat 1 | grep '^run 1:')

@@ -5,14 +5,15 @@
 #
 #   bash benches/peer/min_median.sh BIN [N] [--no-log]
 #
-# --no-log runs a copy of scenarios/bench_attitude_cmg.toml with `log_topics = []`.
+# --no-log runs a copy of scenarios/bench_attitude_cmg.toml with `log_topics = []`;
+# GNC_SCENARIO overrides the scenario file.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 BIN=${1:?usage: min_median.sh BIN [N] [--no-log]}
 N=${2:-11}
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
-SCENARIO=scenarios/bench_attitude_cmg.toml
+SCENARIO=${GNC_SCENARIO:-scenarios/bench_attitude_cmg.toml}
 if [[ ${3:-} == --no-log ]]; then
     sed 's/^log_topics = .*/log_topics = []/' "$SCENARIO" >"$OUT/no_log.toml"
     SCENARIO=$OUT/no_log.toml

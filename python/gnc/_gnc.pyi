@@ -169,7 +169,7 @@ class Fsw:
         v_eci_m_s: _Arr,
         h_body_nms: Optional[_Arr] = None,
     ) -> Dict[str, Any]:
-        """Keys: ``torque_cmd_body_nm``, ``frame``, ``t_s``, ``control_frame``, ``q_err``,
+        """Keys: ``torque_cmd_body_nm``, ``frame``, ``t_s``, ``control_frame``, ``q_target_eci``, ``q_err``,
         ``delta_phi_rad``, ``delta_omega_rad_s``, ``eps_f_rad``, ``m_tilde_rad_s2``,
         ``torque_required_body_nm``, ``torque_expected_body_nm``, ``status``."""
         ...

@@ -391,7 +391,8 @@ impl PyFsw {
     /// -------
     /// dict
     ///     ``torque_cmd_body_nm`` (3,) the held command; telemetry ``frame`` (int),
-    ///     ``t_s``, ``control_frame`` (bool), ``q_err`` (4,), ``delta_phi_rad``,
+    ///     ``t_s``, ``control_frame`` (bool), ``q_target_eci`` (4,) the guidance target
+    ///     attitude (``None`` when the orbital frame is undefined), ``q_err`` (4,), ``delta_phi_rad``,
     ///     ``delta_omega_rad_s``, ``eps_f_rad``, ``m_tilde_rad_s2``,
     ///     ``torque_required_body_nm``, ``torque_expected_body_nm`` (3,); ``status``
     ///     (int bit set, see ``STATUS_*``; 0 = nominal).
@@ -424,6 +425,10 @@ impl PyFsw {
         d.set_item("frame", tm.frame)?;
         d.set_item("t_s", tm.t_s)?;
         d.set_item("control_frame", tm.control_frame)?;
+        match &tm.q_target_eci {
+            Some(q) => d.set_item("q_target_eci", quat_out(py, q))?,
+            None => d.set_item("q_target_eci", py.None())?,
+        }
         d.set_item("q_err", quat_out(py, &tm.q_err))?;
         d.set_item("delta_phi_rad", vec3_out(py, &tm.delta_phi_rad))?;
         d.set_item("delta_omega_rad_s", vec3_out(py, &tm.delta_omega_rad_s))?;

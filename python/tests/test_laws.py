@@ -179,12 +179,15 @@ def test_fsw_control_frames_and_wiring_match_the_standalone_law():
     h = np.array([0.1, -0.2, 0.05])
     out = fsw.step(0.0, q, omega, R, V, h)
     expected_keys = {
-        "torque_cmd_body_nm", "frame", "t_s", "control_frame", "q_err", "delta_phi_rad",
+        "torque_cmd_body_nm", "frame", "t_s", "control_frame", "q_target_eci", "q_err",
+        "delta_phi_rad",
         "delta_omega_rad_s", "eps_f_rad", "m_tilde_rad_s2", "torque_required_body_nm",
         "torque_expected_body_nm", "status",
     }
     assert set(out) == expected_keys
     assert out["frame"] == 0 and out["control_frame"] is True and out["status"] == 0
+    # Identity target: the guidance target is the orbital frame itself.
+    np.testing.assert_allclose(out["q_target_eci"], orb["q_orb_eci"], atol=1e-15)
     # First frame: the filter is primed, so ε^f = −δφ exactly.
     np.testing.assert_allclose(out["eps_f_rad"], -out["delta_phi_rad"], atol=1e-18)
     err = gnc.attitude_error(q, omega, orb["q_orb_eci"], orb["omega_orb_rad_s"])
@@ -219,6 +222,7 @@ def test_fsw_saturates_and_flags_invalid_inputs():
     fsw.step(0.125, [1, 0, 0, 0], [0, 0, 0], R, V)
     out = fsw.step(0.25, [1, 0, 0, 0], [0, 0, 0], R, R * 1e-3)  # r ∥ v
     assert out["status"] & gnc.STATUS_NAVIGATION_INVALID
+    assert out["q_target_eci"] is None
     with pytest.raises(ValueError, match=r"argument `r_eci_m`.*\(3,\)"):
         fsw.step(0.375, [1, 0, 0, 0], [0, 0, 0], [1.0, 2.0], V)
 
@@ -230,6 +234,7 @@ def test_fsw_holds_the_target_attitude_offset():
     q = gnc.quat_mul(orb["q_orb_eci"], gnc.quat_from_euler312(np.radians(target_deg)))
     out = fsw.step(0.0, q, [0, 0, 0], R, V)
     np.testing.assert_allclose(out["delta_phi_rad"], [0, 0, 0], atol=1e-12)
+    np.testing.assert_allclose(out["q_target_eci"], q, atol=1e-15)
 
 
 def test_fsw_bad_parameters_name_the_field():

@@ -99,3 +99,16 @@ def test_a_truncated_message_is_a_clear_error():
         _cdr.decode_channel(schema, [good, good[:-1]])
     # Not a flat fixed-size schema: left to other readers.
     assert _cdr.decode_channel("string s\n", [good]) is None
+
+
+def test_uncompressed_chunks_read_the_same(both_logs, tmp_path):
+    sc = short("eo_orbit_raise", 760.0, "cdr")
+    sc["simulation"]["log_compression"] = "none"
+    gnc.run(sc, out_dir=tmp_path)
+    plain = gnc.read_mcap(tmp_path / "run.mcap")
+    zstd = gnc.read_mcap(both_logs["cdr"])
+    assert sorted(plain) == sorted(zstd)
+    for topic, cols in zstd.items():
+        for k, a in cols.items():
+            np.testing.assert_array_equal(plain[topic][k], a, err_msg=f"{topic} {k}")
+    assert (tmp_path / "run.mcap").stat().st_size > both_logs["cdr"].stat().st_size

@@ -5,7 +5,7 @@
 //! error instead of writing an undecodable log.
 use serde::Serialize;
 use sim::log::field_schema::FieldKind;
-use sim::log::mcap_log::{LogError, McapLog, MessageEncoding};
+use sim::log::mcap_log::{ChunkCompression, LogError, McapLog, MessageEncoding};
 use std::path::PathBuf;
 
 #[derive(Clone, Copy, Serialize)]
@@ -63,49 +63,58 @@ fn by_hand(m: &Sample) -> Vec<u8> {
 
 #[test]
 fn cdr_log_has_ros2msg_schemas_and_hand_checked_bytes() {
-    let path = temp("bytes");
-    let mut log = McapLog::create_with(&path, MessageEncoding::Cdr).unwrap();
-    assert_eq!(log.encoding(), MessageEncoding::Cdr);
-    let a = log.add_fields_channel("/a", "gnc.Sample", FIELDS).unwrap();
-    let b = log.add_fields_channel("/b", "gnc.Sample", FIELDS).unwrap();
-    for i in 0..600 {
-        log.write_deferred(a, u64::from(i), &sample(i)).unwrap();
-        log.write(b, u64::from(i), &sample(i)).unwrap();
-    }
-    assert_eq!(log.finish().unwrap(), 1200);
+    for compression in [ChunkCompression::Zstd, ChunkCompression::None] {
+        let path = temp(&format!("bytes-{compression:?}"));
+        let mut log = McapLog::create_with(&path, MessageEncoding::Cdr, compression).unwrap();
+        assert_eq!(log.encoding(), MessageEncoding::Cdr);
+        let a = log.add_fields_channel("/a", "gnc.Sample", FIELDS).unwrap();
+        let b = log.add_fields_channel("/b", "gnc.Sample", FIELDS).unwrap();
+        for i in 0..600 {
+            log.write_deferred(a, u64::from(i), &sample(i)).unwrap();
+            log.write(b, u64::from(i), &sample(i)).unwrap();
+        }
+        assert_eq!(log.finish().unwrap(), 1200);
 
-    let bytes = std::fs::read(&path).unwrap();
-    let mut n = 0;
-    for m in mcap::MessageStream::new(&bytes).unwrap() {
-        let m = m.unwrap();
-        let schema = m.channel.schema.as_ref().unwrap();
-        assert_eq!(m.channel.message_encoding, "cdr");
-        assert_eq!(schema.encoding, "ros2msg");
-        assert_eq!(schema.name, "gnc/msg/Sample");
-        assert_eq!(
-            std::str::from_utf8(&schema.data).unwrap(),
-            "# gnc.Sample (gnc-sim run log)\nfloat64 t_s\nbool flag\nuint16 health\n\
+        let bytes = std::fs::read(&path).unwrap();
+        let mut n = 0;
+        for m in mcap::MessageStream::new(&bytes).unwrap() {
+            let m = m.unwrap();
+            let schema = m.channel.schema.as_ref().unwrap();
+            assert_eq!(m.channel.message_encoding, "cdr");
+            assert_eq!(schema.encoding, "ros2msg");
+            assert_eq!(schema.name, "gnc/msg/Sample");
+            assert_eq!(
+                std::str::from_utf8(&schema.data).unwrap(),
+                "# gnc.Sample (gnc-sim run log)\nfloat64 t_s\nbool flag\nuint16 health\n\
              float64[4] q\nuint8 failed\nfloat64 x\n"
-        );
-        let i = m.sequence;
-        assert_eq!(m.log_time, u64::from(i));
-        assert_eq!(
-            &m.data[..],
-            &by_hand(&sample(i))[..],
-            "{} #{i}",
-            m.channel.topic
-        );
-        n += 1;
+            );
+            let i = m.sequence;
+            assert_eq!(m.log_time, u64::from(i));
+            assert_eq!(
+                &m.data[..],
+                &by_hand(&sample(i))[..],
+                "{} #{i}",
+                m.channel.topic
+            );
+            n += 1;
+        }
+        assert_eq!(n, 1200);
+        let summary = mcap::Summary::read(&bytes).unwrap().unwrap();
+        let want = match compression {
+            ChunkCompression::Zstd => "zstd",
+            ChunkCompression::None => "",
+        };
+        assert!(summary.chunk_indexes.iter().all(|c| c.compression == want));
+        assert!(!summary.chunk_indexes.is_empty());
+        let _ = std::fs::remove_dir_all(path.parent().unwrap());
     }
-    assert_eq!(n, 1200);
-    assert!(mcap::Summary::read(&bytes).unwrap().is_some());
-    let _ = std::fs::remove_dir_all(path.parent().unwrap());
 }
 
 #[test]
 fn a_struct_that_disagrees_with_its_fields_is_refused() {
     let path = temp("mismatch");
-    let mut log = McapLog::create_with(&path, MessageEncoding::Cdr).unwrap();
+    let mut log =
+        McapLog::create_with(&path, MessageEncoding::Cdr, ChunkCompression::Zstd).unwrap();
     // The list says [f64; 3] where the struct has f64: 16 bytes short.
     let mut wrong = FIELDS.to_vec();
     wrong[5] = ("x", FieldKind::Vec3);

@@ -31,6 +31,9 @@ pub struct Telemetry {
     pub t_s: f64,
     /// True when the law ran this frame.
     pub control_frame: bool,
+    /// `Λ^p`, the guidance target attitude at `t_s` from the packet's navigation (`None`
+    /// when the orbital frame is undefined).
+    pub q_target_eci: Option<Quat>,
     /// `E = Λ̃^p ∘ Λ` from the measurement (short way).
     pub q_err: Quat,
     /// `δφ = 2 e0 e` (rad).
@@ -156,6 +159,7 @@ impl<A: TorqueActuator> Fsw<A> {
             frame,
             t_s: packet.t_s,
             control_frame,
+            q_target_eci: None,
             q_err: Quat::identity(),
             delta_phi_rad: Vec3::zeros(),
             delta_omega_rad_s: Vec3::zeros(),
@@ -180,6 +184,7 @@ impl<A: TorqueActuator> Fsw<A> {
         if target.is_none() {
             status.set(FswStatus::NAVIGATION_INVALID);
         }
+        telemetry.q_target_eci = target.map(|t| t.q_target_eci);
 
         let measured = q_meas.zip(target).and_then(|(q, tgt)| {
             let err = attitude_error(

@@ -9,12 +9,14 @@
 use super::AttitudeTarget;
 use super::slew::{EigenaxisSlew, RelativeMotion, SlewParams};
 use crate::attitude::{dcm_from_quat, orbital_frame, quat_normalize};
-use crate::{ParamError, Quat, Vec3};
+use crate::{Mat3, ParamError, Quat, Vec3};
 
 /// Orbital-frame hold with an optional slew.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AttitudeGuidance {
     q_start: Quat,
+    /// `C(Λ^o_0)`, the hold's constant rotation (evaluated once).
+    c_start: Mat3,
     slew: Option<EigenaxisSlew>,
 }
 
@@ -30,7 +32,11 @@ impl AttitudeGuidance {
             Some(p) => Some(EigenaxisSlew::new(&q_start, p)?),
             None => None,
         };
-        Ok(Self { q_start, slew })
+        Ok(Self {
+            q_start,
+            c_start: dcm_from_quat(&q_start),
+            slew,
+        })
     }
 
     /// The relative programme at `t`.
@@ -49,7 +55,10 @@ impl AttitudeGuidance {
     pub fn target(&self, t_s: f64, r_eci_m: &Vec3, v_eci_m_s: &Vec3) -> Option<AttitudeTarget> {
         let o = orbital_frame(r_eci_m, v_eci_m_s, &Vec3::zeros())?;
         let rel = self.relative(t_s);
-        let c = dcm_from_quat(&rel.q_rel);
+        let c = match &self.slew {
+            Some(_) => dcm_from_quat(&rel.q_rel),
+            None => self.c_start,
+        };
         let w_o = c * o.omega_orb_rad_s;
         Some(AttitudeTarget {
             q_target_eci: o.q_orb_eci * rel.q_rel,

@@ -70,8 +70,15 @@ pub fn increments(rates: &Gimbals, dt_s: f64) -> GimbalTrig {
     rates.map(|w| sin_cos_small(w * dt_s))
 }
 
+/// `(sin 2δ, cos 2δ)` from `(sin δ, cos δ)`: `2 sin δ cos δ` and `1 − 2 sin² δ` (the
+/// double-angle formulas; for the small increments here, within 3 ulp of `sin_cos(2δ)`).
+pub fn doubled(inc: &GimbalTrig) -> GimbalTrig {
+    inc.map(|(s, c)| (2.0 * s * c, 1.0 - 2.0 * s * s))
+}
+
 /// The stage increments of one RK4 step, `(sin, cos)` of `β̇ h/2` and `β̇ h`, kept while the
 /// held rates and the step stay the same (a command is held over `T_u`, several steps).
+/// The full-step increments are the half-step ones doubled ([`doubled`]).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct IncrementCache {
     key: Option<(Gimbals, f64)>,
@@ -85,7 +92,7 @@ impl IncrementCache {
     pub fn get(&mut self, rates: &Gimbals, h_s: f64) -> (&GimbalTrig, &GimbalTrig) {
         if self.key != Some((*rates, h_s)) {
             self.half = increments(rates, 0.5 * h_s);
-            self.full = increments(rates, h_s);
+            self.full = doubled(&self.half);
             self.key = Some((*rates, h_s));
         }
         (&self.half, &self.full)
@@ -127,6 +134,29 @@ mod tests {
         assert_eq!(sin_cos_small(0.0), (0.0, 1.0));
         // Beyond the range: libm itself.
         assert_eq!(sin_cos_small(1.3), 1.3_f64.sin_cos());
+    }
+
+    #[test]
+    fn doubled_half_step_is_the_full_step_increment() {
+        // Reference: libm's sin_cos of the full increment, across the rates a gimbal can
+        // have (|β̇| ≤ 4 rad/s, h = 0.125 s: |β̇ h| ≤ 0.5, past the series' range too).
+        let h = 0.125;
+        let mut worst = 0.0_f64;
+        for i in 0..=20_000 {
+            let w = -4.0 + 8.0 * f64::from(i) / 20_000.0;
+            let mut cache = IncrementCache::default();
+            let (_, full) = cache.get(&[w, -w, 0.5 * w, 0.0], h);
+            for (p, &(s, c)) in full.iter().enumerate() {
+                let (s0, c0) = ([w, -w, 0.5 * w, 0.0][p] * h).sin_cos();
+                if s0 != 0.0 {
+                    worst = worst.max(ulps(s0, s));
+                } else {
+                    assert_eq!(s, 0.0);
+                }
+                worst = worst.max(ulps(c0, c));
+            }
+        }
+        assert!(worst <= 3.0, "{worst} ulp");
     }
 
     #[test]

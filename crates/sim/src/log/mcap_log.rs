@@ -49,6 +49,17 @@ use super::writer_thread::{Batch, FileWriter, ThreadError, WriterThread, begin_e
 /// At most about this much logged data is lost if the process is killed hard.
 pub const CHUNK_SIZE: u64 = 256 * 1024;
 
+/// How the chunks of a log are compressed.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ChunkCompression {
+    /// zstd level 1: JSON telemetry to about a third, CDR to about two thirds.
+    #[default]
+    Zstd,
+    /// Uncompressed chunks: no compression work on the writer thread (for CDR about 1.5×
+    /// the bytes of zstd).
+    None,
+}
+
 /// A channel of an open [`McapLog`] (the MCAP channel id).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct ChannelId(u16);
@@ -139,13 +150,18 @@ pub struct McapLog {
 
 impl McapLog {
     /// Creates (truncating) the file at `path`, and its parent directory if needed, and
-    /// writes the MCAP header. Messages are JSON.
+    /// writes the MCAP header. Messages are JSON, in zstd chunks.
     pub fn create(path: &Path) -> Result<Self, LogError> {
-        Self::create_with(path, MessageEncoding::Json)
+        Self::create_with(path, MessageEncoding::Json, ChunkCompression::Zstd)
     }
 
-    /// Like [`create`](Self::create), with messages in `encoding`.
-    pub fn create_with(path: &Path, encoding: MessageEncoding) -> Result<Self, LogError> {
+    /// Like [`create`](Self::create), with messages in `encoding` and chunks compressed
+    /// with `compression`.
+    pub fn create_with(
+        path: &Path,
+        encoding: MessageEncoding,
+        compression: ChunkCompression,
+    ) -> Result<Self, LogError> {
         let io_err = |what, source| LogError::Io {
             path: path.to_path_buf(),
             what,
@@ -158,7 +174,10 @@ impl McapLog {
         // A second handle for the early syncs; without one the log only syncs at the end.
         let sync_file = file.try_clone().ok();
         let options = mcap::WriteOptions::new()
-            .compression(Some(mcap::Compression::Zstd))
+            .compression(match compression {
+                ChunkCompression::Zstd => Some(mcap::Compression::Zstd),
+                ChunkCompression::None => None,
+            })
             .chunk_size(Some(CHUNK_SIZE))
             // Assemble each chunk in memory and write it whole: the file never holds a
             // half-written chunk with a provisional (later patched) header.

@@ -124,14 +124,35 @@ fn initial_gimbals(hw: &CmgHardware, c: &CmgConfig) -> Result<Gimbals, SimError>
 /// those also compute.
 fn truth_error(guidance: &AttitudeGuidance, t_s: f64, x: &RigidState) -> (f64, [f64; 3]) {
     match orbital_frame(&x.r_eci_m, &x.v_eci_m_s, &Vec3::zeros()) {
-        Some(o) => {
-            let q_target_eci = o.q_orb_eci * guidance.relative(t_s).q_rel;
-            let e = q_target_eci.conjugate() * x.q_body_eci;
-            let e = if e.w < 0.0 { -e } else { e };
-            let angle = 2.0 * e.imag().norm().atan2(e.w.abs()) * ARCSEC_PER_RAD;
-            (angle, arr3(&(euler312_from_quat(&e) * ARCSEC_PER_RAD)))
-        }
+        Some(o) => error_against(&(o.q_orb_eci * guidance.relative(t_s).q_rel), &x.q_body_eci),
         None => (f64::NAN, [f64::NAN; 3]),
+    }
+}
+
+/// The error angle and 3-1-2 angles (arc-seconds) of `q_body_eci` against the target
+/// attitude `q_target_eci` (see [`truth_error`]).
+fn error_against(q_target_eci: &Quat, q_body_eci: &Quat) -> (f64, [f64; 3]) {
+    let e = q_target_eci.conjugate() * q_body_eci;
+    let e = if e.w < 0.0 { -e } else { e };
+    let angle = 2.0 * e.imag().norm().atan2(e.w.abs()) * ARCSEC_PER_RAD;
+    (angle, arr3(&(euler312_from_quat(&e) * ARCSEC_PER_RAD)))
+}
+
+/// [`truth_error`] at the frame whose FSW telemetry is `tm` and sensor packet `packet`:
+/// when the packet's navigation is the true position and velocity bit for bit (no
+/// navigation noise), the FSW's guidance target is the truth's (same programme, same
+/// inputs, same operations), so it is taken from the telemetry instead of evaluated again.
+fn frame_truth_error(
+    guidance: &AttitudeGuidance,
+    tm: &Telemetry,
+    packet: &SensorPacket,
+    x: &RigidState,
+) -> (f64, [f64; 3]) {
+    let same_nav =
+        packet.t_s == tm.t_s && packet.r_eci_m == x.r_eci_m && packet.v_eci_m_s == x.v_eci_m_s;
+    match tm.q_target_eci {
+        Some(q_target) if same_nav => error_against(&q_target, &x.q_body_eci),
+        _ => truth_error(guidance, tm.t_s, x),
     }
 }
 
@@ -307,8 +328,11 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
                 path: dir.clone(),
                 source: e,
             })?;
-            let mut log =
-                McapLog::create_with(&dir.join("run.mcap"), s.simulation.log_encoding.into())?;
+            let mut log = McapLog::create_with(
+                &dir.join("run.mcap"),
+                s.simulation.log_encoding.into(),
+                s.simulation.log_compression.into(),
+            )?;
             let ch = Channels::register(
                 &mut log,
                 s.simulation.log_topics.as_deref(),
@@ -421,7 +445,7 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
         // control instants (the metrics) and on logging frames.
         let log_frame = frame % log_every == 0;
         let (angle, axes) = if tm.control_frame || log_frame {
-            truth_error(&truth_guidance, t, &x)
+            frame_truth_error(&truth_guidance, &tm, &packet, &x)
         } else {
             (f64::NAN, [f64::NAN; 3])
         };
@@ -745,4 +769,46 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
         std::fs::write(&path, text).map_err(|e| SimError::Io { path, source: e })?;
     }
     Ok(RunOutput { summary, series })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The FSW's guidance target (what `Telemetry::q_target_eci` carries) gives the truth
+    /// error bit for bit when the navigation is the truth: the shortcut of
+    /// [`frame_truth_error`] changes no metric.
+    #[test]
+    fn fsw_target_gives_the_truth_error_bit_for_bit() {
+        let slew = SlewParams {
+            t_start_s: 10.0,
+            duration_s: 60.0,
+            q_body_orb_end: quat_from_euler312(&Vec3::new(0.5, -0.3, 0.2)),
+        };
+        for sl in [None, Some(&slew)] {
+            let q0 = quat_from_euler312(&Vec3::new(0.01, 0.02, -0.03));
+            let g = AttitudeGuidance::new(&q0, sl).unwrap();
+            for i in 0..200 {
+                let t = f64::from(i) * 0.37;
+                let a = 0.01 * f64::from(i);
+                let x = RigidState {
+                    r_eci_m: Vec3::new(6.978e6 * a.cos(), 6.978e6 * a.sin(), 1e5 * a),
+                    v_eci_m_s: Vec3::new(-7.5e3 * a.sin(), 1.0e3 * a.cos(), 7.4e3),
+                    q_body_eci: Quat::new(0.9, 0.1 * a, -0.2, 0.3).normalize(),
+                    omega_body_rad_s: Vec3::zeros(),
+                    h_body_nms: Vec3::zeros(),
+                    beta_rad: [0.0; 4],
+                    beta_rate_rad_s: [0.0; 4],
+                    mass_kg: 1000.0,
+                };
+                let target = g.target(t, &x.r_eci_m, &x.v_eci_m_s).unwrap();
+                let shortcut = error_against(&target.q_target_eci, &x.q_body_eci);
+                let full = truth_error(&g, t, &x);
+                assert_eq!(shortcut.0.to_bits(), full.0.to_bits(), "t = {t}");
+                for k in 0..3 {
+                    assert_eq!(shortcut.1[k].to_bits(), full.1[k].to_bits(), "t = {t}");
+                }
+            }
+        }
+    }
 }

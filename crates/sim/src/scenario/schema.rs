@@ -93,6 +93,29 @@ pub struct Simulation {
     /// Message encoding of the MCAP log: `"json"` (default) or `"cdr"`.
     #[serde(default)]
     pub log_encoding: LogEncoding,
+    /// Chunk compression of the MCAP log: `"zstd"` (default) or `"none"`.
+    #[serde(default)]
+    pub log_compression: LogCompression,
+}
+
+/// Chunk compression of a run's MCAP log (see `log::mcap_log::ChunkCompression`).
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum LogCompression {
+    /// zstd level 1.
+    #[default]
+    Zstd,
+    /// Uncompressed chunks: larger file, no compression work.
+    None,
+}
+
+impl From<LogCompression> for crate::log::mcap_log::ChunkCompression {
+    fn from(c: LogCompression) -> Self {
+        match c {
+            LogCompression::Zstd => Self::Zstd,
+            LogCompression::None => Self::None,
+        }
+    }
 }
 
 /// Message encoding of a run's MCAP log (see `log::encoding::MessageEncoding`).
