@@ -5,6 +5,7 @@
 mod support;
 use serde_json::Value;
 use sim::scenario::schema::{LogCompression, LogEncoding};
+use sim::scenario::topics::ALL_TOPICS;
 use sim::scenario::{RunOptions, Scenario, load_file, run};
 use std::path::Path;
 
@@ -86,20 +87,12 @@ fn compare(name: &str, duration_s: f64, topics_expected: &[&str]) {
 #[test]
 fn cmg_thrusters_and_magnetorquers_topics_agree() {
     // Thrusters fire from 700 s; the magnetic drive starts at 820 s.
-    compare(
-        "eo_orbit_raise.toml",
-        780.0,
-        &[
-            "/truth/state",
-            "/truth/attitude_error",
-            "/sensor/packet",
-            "/fsw/telemetry",
-            "/actuator/state",
-            "/cmg/state",
-            "/thrusters/command",
-            "/thrusters/state",
-        ],
-    );
+    let all_but_magnetic: Vec<&str> = ALL_TOPICS
+        .iter()
+        .copied()
+        .filter(|t| *t != "/magnetic/state")
+        .collect();
+    compare("eo_orbit_raise.toml", 780.0, &all_but_magnetic);
     compare(
         "eo_unloading.toml",
         900.0,
