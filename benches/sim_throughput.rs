@@ -57,7 +57,7 @@ fn bench_peer(c: &mut Criterion) {
 fn bench_rk4_step(c: &mut Criterion) {
     use gnc_core::{Mat3, Quat, Vec3};
     use sim::dynamics::gimbal_trig::IncrementCache;
-    use sim::dynamics::{Loads, RigidBody, RigidState, TrigChain, rk4_step_trig};
+    use sim::dynamics::{Loads, RigidBody, RigidState, TrigChain, rk4_step_trig_in_place};
     use sim::env::{Gravity, J2_EGM96, MU_EARTH_M3_S2, R_EARTH_EQ_M};
     use sim::hardware::cmg_cluster::CmgHardware;
     let j = Mat3::from_diagonal(&Vec3::new(1200.0, 1000.0, 800.0));
@@ -98,8 +98,7 @@ fn bench_rk4_step(c: &mut Criterion) {
     c.bench_function("rk4_step_cmg_j2_gravity_gradient", |b| {
         b.iter(|| {
             let t0 = chain.current(&body, &x);
-            let (next, end) = rk4_step_trig(&body, &x, t0.as_ref(), &loads, 0.125, &mut cache);
-            x = next;
+            let end = rk4_step_trig_in_place(&body, &mut x, t0.as_ref(), &loads, 0.125, &mut cache);
             chain.advance(end);
             x.omega_body_rad_s.x
         })

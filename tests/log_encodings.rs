@@ -4,12 +4,12 @@
 //! written from the CDR rules, not by the writer's serializer).
 mod support;
 use serde_json::Value;
-use sim::scenario::schema::{LogCompression, LogEncoding};
+use sim::log::mcap_log::{ChunkCompression, MessageEncoding};
 use sim::scenario::topics::ALL_TOPICS;
 use sim::scenario::{RunOptions, Scenario, load_file, run};
 use std::path::Path;
 
-fn scenario(name: &str, duration_s: f64, encoding: LogEncoding) -> Scenario {
+fn scenario(name: &str, duration_s: f64, encoding: MessageEncoding) -> Scenario {
     let mut s = load_file(
         &Path::new(env!("CARGO_MANIFEST_DIR"))
             .join("scenarios")
@@ -25,7 +25,7 @@ fn scenario(name: &str, duration_s: f64, encoding: LogEncoding) -> Scenario {
 fn logged(
     name: &str,
     duration_s: f64,
-    encoding: LogEncoding,
+    encoding: MessageEncoding,
 ) -> (Vec<(String, String, String, Value)>, u64) {
     let tag = format!("enc-{name}-{encoding:?}");
     let dir = support::temp_dir(&tag);
@@ -63,8 +63,8 @@ fn same(a: &Value, b: &Value) -> bool {
 }
 
 fn compare(name: &str, duration_s: f64, topics_expected: &[&str]) {
-    let (json, json_size) = logged(name, duration_s, LogEncoding::Json);
-    let (cdr, cdr_size) = logged(name, duration_s, LogEncoding::Cdr);
+    let (json, json_size) = logged(name, duration_s, MessageEncoding::Json);
+    let (cdr, cdr_size) = logged(name, duration_s, MessageEncoding::Cdr);
     assert_eq!(json.len(), cdr.len(), "{name}: message counts");
     assert!(!json.is_empty());
     for t in topics_expected {
@@ -104,7 +104,7 @@ fn cmg_thrusters_and_magnetorquers_topics_agree() {
 fn uncompressed_chunks_carry_the_same_messages() {
     let read = |compression| {
         let dir = support::temp_dir(&format!("enc-compression-{compression:?}"));
-        let mut s = scenario("eo_unloading.toml", 60.0, LogEncoding::Cdr);
+        let mut s = scenario("eo_unloading.toml", 60.0, MessageEncoding::Cdr);
         s.simulation.log_compression = compression;
         run(
             &s,
@@ -126,8 +126,8 @@ fn uncompressed_chunks_carry_the_same_messages() {
         let _ = std::fs::remove_dir_all(&dir);
         (chunks, msgs)
     };
-    let (zc, z) = read(LogCompression::Zstd);
-    let (nc, n) = read(LogCompression::None);
+    let (zc, z) = read(ChunkCompression::Zstd);
+    let (nc, n) = read(ChunkCompression::None);
     assert!(!zc.is_empty() && zc.iter().all(|c| c == "zstd"), "{zc:?}");
     assert!(!nc.is_empty() && nc.iter().all(|c| c.is_empty()), "{nc:?}");
     assert_eq!(z, n);

@@ -26,12 +26,18 @@ pub fn momentum(beta: &Gimbals) -> Vec3 {
 
 /// Jacobian `A_h(β) = ∂h/∂β` (3×4, cluster axes).
 pub fn jacobian(beta: &Gimbals) -> Matrix3x4<f64> {
+    let (sin_beta, cos_beta) = sin_cos(beta);
+    jacobian_trig(&sin_beta, &cos_beta)
+}
+
+/// `(sin β_p, cos β_p)` of the four gimbals.
+fn sin_cos(beta: &Gimbals) -> (Gimbals, Gimbals) {
     let [b1, b2, b3, b4] = *beta;
     let (s1, c1) = libm::sincos(b1);
     let (s2, c2) = libm::sincos(b2);
     let (s3, c3) = libm::sincos(b3);
     let (s4, c4) = libm::sincos(b4);
-    jacobian_trig(&[s1, s2, s3, s4], &[c1, c2, c3, c4])
+    ([s1, s2, s3, s4], [c1, c2, c3, c4])
 }
 
 /// [`jacobian`] from `sin β_p` and `cos β_p`.
@@ -87,8 +93,8 @@ impl Cluster2Spe {
 
     /// Torque on the body for gimbal rates `β̇`: `M^g = −h_g R A_h(β) β̇` (N·m, body axes).
     pub fn torque_body_nm(&self, beta: &Gimbals, beta_dot: &Gimbals) -> Vec3 {
-        let rate = nalgebra::Vector4::from(*beta_dot);
-        -(self.r_body_cluster * (jacobian(beta) * rate)) * self.h_g_nms
+        let (sin_beta, cos_beta) = sin_cos(beta);
+        self.torque_body_nm_trig(&sin_beta, &cos_beta, beta_dot)
     }
 
     /// [`torque_body_nm`](Self::torque_body_nm) from `sin β_p`, `cos β_p`.

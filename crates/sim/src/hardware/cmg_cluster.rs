@@ -33,10 +33,6 @@ pub struct CmgHardware {
 }
 
 impl CmgHardware {
-    fn rotor_on(&self, p: usize) -> bool {
-        !matches!(self.failure, Some((k, CmgFailureKind::RotorOff)) if k == p)
-    }
-
     fn gimbal_free(&self, p: usize) -> bool {
         !matches!(self.failure, Some((k, CmgFailureKind::Stuck)) if k == p)
     }
@@ -82,10 +78,6 @@ impl CmgHardware {
         }
     }
 
-    fn mask(&self) -> [f64; 4] {
-        [0, 1, 2, 3].map(|p| if self.rotor_on(p) { 1.0 } else { 0.0 })
-    }
-
     /// Momentum `H` and torque `M^g = −h_g R A_h(β) β̇` together (body axes), over the
     /// rotors that spin — one `sin_cos` per gimbal (the integrator's hot path).
     pub fn momentum_and_torque(&self, beta: &Gimbals, rates: &Gimbals) -> (Vec3, Vec3) {
@@ -98,35 +90,24 @@ impl CmgHardware {
     pub fn momentum_and_torque_trig(&self, trig: &GimbalTrig, rates: &Gimbals) -> (Vec3, Vec3) {
         // h_p = (c_p, s_p, 0) for p = 1, 2 and (c_p, 0, −s_p) for p = 3, 4 (cluster axes);
         // ∂h_p/∂β_p = (−s_p, c_p, 0) and (−s_p, 0, −c_p).
-        let [(s1, c1), (s2, c2), (s3, c3), (s4, c4)] = *trig;
-        // Rotor masks (1 on, 0 off), only when a rotor can be off: a product by a literal
-        // 1.0 or an added 0.0 is not folded away in floating point.
-        let (h, hdot) = if matches!(self.failure, Some((_, CmgFailureKind::RotorOff))) {
-            let m = self.mask();
-            let w = [0, 1, 2, 3].map(|p| rates[p] * m[p]);
-            (
-                Vec3::new(
-                    c1 * m[0] + c2 * m[1] + c3 * m[2] + c4 * m[3],
-                    s1 * m[0] + s2 * m[1],
-                    -(s3 * m[2] + s4 * m[3]),
-                ),
-                Vec3::new(
-                    -(s1 * w[0] + s2 * w[1] + s3 * w[2] + s4 * w[3]),
-                    c1 * w[0] + c2 * w[1],
-                    -(c3 * w[2] + c4 * w[3]),
-                ),
-            )
-        } else {
-            let [w1, w2, w3, w4] = *rates;
-            (
-                Vec3::new(c1 + c2 + c3 + c4, s1 + s2, -(s3 + s4)),
-                Vec3::new(
-                    -(s1 * w1 + s2 * w2 + s3 * w3 + s4 * w4),
-                    c1 * w1 + c2 * w2,
-                    -(c3 * w3 + c4 * w4),
-                ),
-            )
-        };
+        let (mut trig, mut rates) = (*trig, *rates);
+        if let Some((k, CmgFailureKind::RotorOff)) = self.failure {
+            // A rotor that does not spin carries no momentum and makes no torque: its terms
+            // drop out (the same as multiplying them by a mask of 0, without multiplying
+            // the others by 1).
+            if let (Some(t), Some(w)) = (trig.get_mut(k), rates.get_mut(k)) {
+                *t = (0.0, 0.0);
+                *w = 0.0;
+            }
+        }
+        let [(s1, c1), (s2, c2), (s3, c3), (s4, c4)] = trig;
+        let [w1, w2, w3, w4] = rates;
+        let h = Vec3::new(c1 + c2 + c3 + c4, s1 + s2, -(s3 + s4));
+        let hdot = Vec3::new(
+            -(s1 * w1 + s2 * w2 + s3 * w3 + s4 * w4),
+            c1 * w1 + c2 * w2,
+            -(c3 * w3 + c4 * w4),
+        );
         let hg = self.cluster.h_g_nms();
         (self.r() * h * hg, -(self.r() * hdot) * hg)
     }

@@ -1,12 +1,13 @@
 //! The message encoding of a log: JSON (human-readable, described by JSON Schema) or CDR
 //! (binary, described by a ROS 2 `.msg` definition, as ROS 2 bags store their messages).
 //! Foxglove and the `mcap` tools read both without extensions.
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::field_schema::CDR_HEADER_LE;
 
-/// How the messages of a log are encoded.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// How the messages of a log are encoded (`simulation.log_encoding`: `"json"`, `"cdr"`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "lowercase")]
 pub enum MessageEncoding {
     /// `json` messages, `jsonschema` schemas. Non-finite numbers are written as `null`.
     #[default]
@@ -39,15 +40,6 @@ impl MessageEncoding {
         match self {
             MessageEncoding::Json => "jsonschema",
             MessageEncoding::Cdr => "ros2msg",
-        }
-    }
-
-    /// The encoding named `name` (`"json"` or `"cdr"`).
-    pub fn from_name(name: &str) -> Option<Self> {
-        match name {
-            "json" => Some(MessageEncoding::Json),
-            "cdr" => Some(MessageEncoding::Cdr),
-            _ => None,
         }
     }
 
@@ -116,10 +108,9 @@ mod tests {
             .encode(&mut buf, &[1.0, f64::NAN])
             .unwrap();
         assert_eq!(buf, b"[1.0,null]");
-        for e in [MessageEncoding::Json, MessageEncoding::Cdr] {
-            assert_eq!(MessageEncoding::from_name(e.message_encoding()), Some(e));
-        }
+        assert_eq!(MessageEncoding::Json.message_encoding(), "json");
+        assert_eq!(MessageEncoding::Json.schema_encoding(), "jsonschema");
+        assert_eq!(MessageEncoding::Cdr.message_encoding(), "cdr");
         assert_eq!(MessageEncoding::Cdr.schema_encoding(), "ros2msg");
-        assert_eq!(MessageEncoding::from_name("cbor"), None);
     }
 }

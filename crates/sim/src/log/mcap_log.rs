@@ -49,8 +49,10 @@ use super::writer_thread::{Batch, FileWriter, ThreadError, WriterThread, begin_e
 /// At most about this much logged data is lost if the process is killed hard.
 pub const CHUNK_SIZE: u64 = 256 * 1024;
 
-/// How the chunks of a log are compressed.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// How the chunks of a log are compressed (`simulation.log_compression`: `"zstd"`,
+/// `"none"`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Deserialize, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
 pub enum ChunkCompression {
     /// zstd level 1: JSON telemetry to about a third, CDR to about two thirds.
     #[default]

@@ -33,11 +33,6 @@ pub(crate) fn propagate_frame(
     epoch_unix_s: f64,
 ) {
     let t_end = t_s + t_q_s;
-    if pulses.thrusters.is_none() && pulses.magnetorquers.is_none() {
-        // No on/off actuators: one segment, the frame itself, with the base loads.
-        integrate_segment(body, x, trig, cache, base, t_end - t_s, h_max_s);
-        return;
-    }
     // At most 2 edges per thruster and per magnetorquer axis, plus the frame end: no heap.
     let mut cuts = [0.0_f64; 2 * 8 + 2 * 3 + 1];
     let mut n_cuts = 0;

@@ -148,8 +148,7 @@ fn frame_truth_error(
     packet: &SensorPacket,
     x: &RigidState,
 ) -> (f64, [f64; 3]) {
-    let same_nav =
-        packet.t_s == tm.t_s && packet.r_eci_m == x.r_eci_m && packet.v_eci_m_s == x.v_eci_m_s;
+    let same_nav = packet.r_eci_m == x.r_eci_m && packet.v_eci_m_s == x.v_eci_m_s;
     match tm.q_target_eci {
         Some(q_target) if same_nav => error_against(&q_target, &x.q_body_eci),
         _ => truth_error(guidance, tm.t_s, x),
@@ -330,8 +329,8 @@ pub fn run(s: &Scenario, mut opts: RunOptions<'_>) -> Result<RunOutput, SimError
             })?;
             let mut log = McapLog::create_with(
                 &dir.join("run.mcap"),
-                s.simulation.log_encoding.into(),
-                s.simulation.log_compression.into(),
+                s.simulation.log_encoding,
+                s.simulation.log_compression,
             )?;
             let ch = Channels::register(
                 &mut log,

@@ -2,6 +2,8 @@
 //!
 //! Units are in the field names. Angles are in degrees or arc-seconds here, at the edge,
 //! and converted to radians when the run is built. Unknown fields are errors.
+use crate::log::encoding::MessageEncoding;
+use crate::log::mcap_log::ChunkCompression;
 use serde::{Deserialize, Serialize};
 
 /// A whole scenario.
@@ -92,51 +94,10 @@ pub struct Simulation {
     pub log_topics: Option<Vec<String>>,
     /// Message encoding of the MCAP log: `"json"` (default) or `"cdr"`.
     #[serde(default)]
-    pub log_encoding: LogEncoding,
+    pub log_encoding: MessageEncoding,
     /// Chunk compression of the MCAP log: `"zstd"` (default) or `"none"`.
     #[serde(default)]
-    pub log_compression: LogCompression,
-}
-
-/// Chunk compression of a run's MCAP log (see `log::mcap_log::ChunkCompression`).
-#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
-#[serde(rename_all = "lowercase")]
-pub enum LogCompression {
-    /// zstd level 1.
-    #[default]
-    Zstd,
-    /// Uncompressed chunks: larger file, no compression work.
-    None,
-}
-
-impl From<LogCompression> for crate::log::mcap_log::ChunkCompression {
-    fn from(c: LogCompression) -> Self {
-        match c {
-            LogCompression::Zstd => Self::Zstd,
-            LogCompression::None => Self::None,
-        }
-    }
-}
-
-/// Message encoding of a run's MCAP log (see `log::encoding::MessageEncoding`).
-#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
-#[serde(rename_all = "lowercase")]
-pub enum LogEncoding {
-    /// JSON messages with JSON Schemas: readable as text, about twice the bytes.
-    #[default]
-    Json,
-    /// Binary CDR messages with ROS 2 `.msg` schemas (as in ROS 2 bags): numbers bit for
-    /// bit, NaN included; the writer thread's work is about halved.
-    Cdr,
-}
-
-impl From<LogEncoding> for crate::log::encoding::MessageEncoding {
-    fn from(e: LogEncoding) -> Self {
-        match e {
-            LogEncoding::Json => Self::Json,
-            LogEncoding::Cdr => Self::Cdr,
-        }
-    }
+    pub log_compression: ChunkCompression,
 }
 
 fn default_dt() -> f64 {

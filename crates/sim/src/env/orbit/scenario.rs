@@ -33,7 +33,7 @@ use super::propagate::{eclipse_events, equator_of_date, mean_altitude_drop_event
 use crate::env::error::{EnvError, require_in_range};
 use crate::env::frames::parse_utc;
 use crate::env::kepler::circular_orbit_state;
-use crate::log::mcap_log::{FieldKind, McapLog, json_schema_for_f64_fields};
+use crate::log::mcap_log::{FieldKind, McapLog};
 use nalgebra::Vector3;
 use serde::Serialize;
 use serde_json::Value;
@@ -261,7 +261,7 @@ pub fn run_orbit_scenario(path: &Path, out_dir: Option<&Path>) -> Result<OrbitRu
     let mut log = McapLog::create(&mcap_path).map_err(|e| e.to_string())?;
     use FieldKind::{Scalar, Text, Vec3};
     let add = |log: &mut McapLog, topic: &str, title: &str, fields: &[(&str, FieldKind)]| {
-        log.add_channel(topic, title, &json_schema_for_f64_fields(title, fields))
+        log.add_fields_channel(topic, title, fields)
             .map_err(|e| e.to_string())
     };
     let ch_state = add(
